@@ -29,6 +29,7 @@ CollisionModel::CollisionModel(const multibody::WorldModel& world) {
     refs_.push_back(ref);
     names_.push_back(body.name);
     geometries_.push_back(geometry);
+    materials_.push_back(world.materials.FindOrThrow(body.material));
   };
   using Kind = BodyRef::Kind;
   for (size_t b = 0; b < world.bodies.size(); ++b)

@@ -33,6 +33,7 @@ class CollisionModel {
   /// collisionRule is Off (never with anything); a mounted robot's base and mount piece never
   /// with the parent chain's last link, nor with each other; static obstacles never with each
   /// other (they cannot move); GraspIt!'s Robonaut class also drops palm vs chain 0 link 1.
+  /// Throws InputError if a body names a material the world's table does not have.
   explicit CollisionModel(const multibody::WorldModel& world);
   ~CollisionModel();
   CollisionModel(CollisionModel&&) noexcept;
@@ -42,6 +43,8 @@ class CollisionModel {
   const BodyRef& ref(int body) const { return refs_.at(body); }
   const std::string& name(int body) const { return names_.at(body); }
   const CollisionGeometry& geometry(int body) const { return *geometries_.at(body); }
+  /// The body's material, an index into the world's MaterialTable.
+  multibody::MaterialIndex material(int body) const { return materials_.at(body); }
   /// The collision body of a world body, robot palm or link (−1 if none).
   int FindBody(const BodyRef& ref) const;
 
@@ -57,6 +60,7 @@ class CollisionModel {
   std::vector<BodyRef> refs_;
   std::vector<std::string> names_;
   std::vector<std::shared_ptr<const CollisionGeometry>> geometries_;
+  std::vector<multibody::MaterialIndex> materials_;
   std::vector<bool> allowed_;
   std::vector<std::pair<int, int>> pairs_;
 };
