@@ -18,14 +18,22 @@ graspsim_add_layer(io
 find_package(fcl 0.7 REQUIRED)
 graspsim_add_layer(collision
   SOURCES collision/collision_model.cc collision/queries.cc collision/contacts.cc
+          collision/distance_bound.cc
   PUBLIC_DEPS graspsim::multibody
   PRIVATE_DEPS fcl)
+
+find_package(Threads REQUIRED)
+graspsim_add_layer(motion
+  SOURCES motion/scene.cc motion/advancement.cc motion/body_motion.cc motion/dof_motion.cc
+          motion/grasp_trial.cc
+  PUBLIC_DEPS graspsim::collision
+  PRIVATE_DEPS Threads::Threads)
 
 # The headless core: public dependency Eigen only.
 add_library(graspsim_core INTERFACE)
 add_library(graspsim::core ALIAS graspsim_core)
 set_target_properties(graspsim_core PROPERTIES EXPORT_NAME core)
-target_link_libraries(graspsim_core INTERFACE graspsim::io graspsim::collision graspsim::multibody graspsim::geometry
+target_link_libraries(graspsim_core INTERFACE graspsim::io graspsim::motion graspsim::collision graspsim::multibody graspsim::geometry
   graspsim::math graspsim::common)
 install(TARGETS graspsim_core EXPORT GraspSimTargets)
 

@@ -80,6 +80,24 @@ struct DistanceResult {
 DistanceResult CalcDistance(const CollisionGeometry& a, const math::RigidTransform& X_WA,
                             const CollisionGeometry& b, const math::RigidTransform& X_WB);
 
+/// Bounds on the distance between two placed meshes: the true distance d lies in [lower, upper],
+/// upper ≤ (1 + relative_error)·lower; `upper` is the distance of an actual triangle pair.
+/// Interpenetrating (or touching) meshes give {0, 0, colliding}.
+struct DistanceBound {
+  double lower = 0;  ///< m
+  double upper = 0;  ///< m
+  bool colliding = false;
+  int triangle_a = -1, triangle_b = -1;  ///< the pair at distance `upper`
+};
+/// A relative error of 0 gives the exact distance; a larger one prunes more of the hierarchies.
+/// A hint (a triangle pair that was closest a moment ago) starts the search near the answer.
+DistanceBound CalcDistanceBound(const CollisionGeometry& a, const math::RigidTransform& X_WA,
+                                const CollisionGeometry& b, const math::RigidTransform& X_WB,
+                                double relative_error, int hint_a = -1, int hint_b = -1);
+/// A lower bound from the two root bounding volumes alone (a few dozen flops).
+double CalcRootDistanceBound(const CollisionGeometry& a, const math::RigidTransform& X_WA,
+                             const CollisionGeometry& b, const math::RigidTransform& X_WB);
+
 /// A pair of triangles (indices into each mesh) closer than a threshold, with their distance.
 struct TrianglePair {
   int triangle_a = 0, triangle_b = 0;
