@@ -15,6 +15,16 @@ CollisionGeometry::CollisionGeometry(std::shared_ptr<const geometry::TriangleMes
   bvh_->beginModel(static_cast<int>(triangles.size()), static_cast<int>(vertices.size()));
   bvh_->addSubModel(vertices, triangles);
   bvh_->endModel();
+
+  vertex_triangle_offsets_.assign(mesh_->vertices.size() + 1, 0);
+  for (const auto& t : mesh_->triangles)
+    for (const int v : t) ++vertex_triangle_offsets_[v + 1];
+  for (size_t v = 0; v < mesh_->vertices.size(); ++v)
+    vertex_triangle_offsets_[v + 1] += vertex_triangle_offsets_[v];
+  vertex_triangles_.resize(vertex_triangle_offsets_.back());
+  std::vector<int> filled(vertex_triangle_offsets_.begin(), vertex_triangle_offsets_.end() - 1);
+  for (size_t t = 0; t < mesh_->triangles.size(); ++t)
+    for (const int v : mesh_->triangles[t]) vertex_triangles_[filled[v]++] = static_cast<int>(t);
 }
 
 CollisionModel::~CollisionModel() = default;

@@ -1,22 +1,104 @@
-// Interim contact determination: one contact per triangle pair within the threshold (replaced by
-// the paper's contact regions).
+// Contact regions as the paper builds them (reference §5.2–5.4; where we differ from GraspIt!'s
+// HEAD engine: docs/compatibility.md, "Contacts"). The rules, in order:
+//  1. Interpenetration (any triangle pair at distance 0) or nothing within the threshold: empty.
+//  2. Each triangle pair within the threshold gives the vertex–face and edge–edge point pairs
+//     within 1 % of the threshold of its minimum distance: the corners of a face–face overlap
+//     (3 to 6), the clipped end points of an edge along a face, else one point
+//     (contact_features.cc). The normal is a face's normal where a point lies inside a face,
+//     else the separation direction; always into A.
+//  3. Fig. 7: a point on an edge or vertex of its triangle survives only if no other triangle
+//     sharing that edge or vertex (on its own mesh) comes nearer to the point's mate, on both
+//     sides: the pair must be a local minimum of the distance between the surfaces.
+//  4. Duplicates (both points within 1e-6 m, normals' dot > 1 − 1e-6) merge, the nearer kept.
+//  5. Groups of normals with dot > 1 − 1e-3 keep their perimeter: the two end points of a
+//     colinear group, the convex hull vertices of a planar one, seen along the group's normal.
+// We do not merge contacts within 3 mm, nor drop points 0.32 mm apart, as HEAD does: the
+// perimeter of an overlap is exact to the mesh, whatever its size.
 #include "graspsim/collision/contacts.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "collision/internal_collision_geometry.h"
+#include "collision/internal_contact_reduction.h"
+#include "collision/internal_contacts.h"
 
 namespace graspsim::collision {
+namespace internal {
+namespace {
+
+PlacedTriangle PlaceTriangle(const geometry::TriangleMesh& mesh, int triangle,
+                             const math::RigidTransform& X) {
+  PlacedTriangle placed;
+  for (int k = 0; k < 3; ++k) {
+    placed.vertex[k] = mesh.triangles[triangle][k];
+    placed.p[k] = X * mesh.vertices[placed.vertex[k]];
+  }
+  return placed;
+}
+
+// Whether some triangle of `mesh` touching `feature` (other than `own`) is nearer to `q` than
+// `distance` by more than the tolerance.
+bool NeighbourComesNearer(const CollisionGeometry& geometry, const MeshFeature& feature, int own,
+                          const math::RigidTransform& X, const math::Vector3& q, double distance) {
+  if (feature.kind == MeshFeature::Kind::kFace) return false;
+  const auto& mesh = geometry.mesh();
+  for (const int t : geometry.triangles_of_vertex(feature.vertex[0])) {
+    if (t == own) continue;
+    const auto& indices = mesh.triangles[t];
+    if (feature.kind == MeshFeature::Kind::kEdge &&
+        std::find(indices.begin(), indices.end(), feature.vertex[1]) == indices.end())
+      continue;
+    const PlacedTriangle neighbour = PlaceTriangle(mesh, t, X);
+    if ((ClosestPointOnTriangle(q, neighbour.p) - q).norm() < distance - kLocalMinimumTolerance)
+      return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool CalcRawContacts(const CollisionGeometry& a, const math::RigidTransform& X_WA,
+                     const CollisionGeometry& b, const math::RigidTransform& X_WB, double threshold,
+                     std::vector<RawContact>* raw) {
+  raw->clear();
+  const auto pairs = CalcProximityPairs(a, X_WA, b, X_WB, threshold);
+  for (const auto& pair : pairs)
+    if (pair.distance <= 0) return false;
+  const math::RigidTransform X_AB = X_WA.inverse() * X_WB;
+  const math::RigidTransform X_AA = math::RigidTransform::Identity();
+  for (const auto& pair : pairs)
+    AppendClosestFeatures(PlaceTriangle(a.mesh(), pair.triangle_a, X_AA), pair.triangle_a,
+                          PlaceTriangle(b.mesh(), pair.triangle_b, X_AB), pair.triangle_b,
+                          threshold, kFlatFraction * threshold, raw);
+  return true;
+}
+
+bool IsLocalDistanceMinimum(const RawContact& contact, const CollisionGeometry& a,
+                            const CollisionGeometry& b, const math::RigidTransform& X_AB) {
+  return !NeighbourComesNearer(a, contact.feature_a, contact.triangle_a,
+                               math::RigidTransform::Identity(), contact.p_ACb, contact.distance) &&
+         !NeighbourComesNearer(b, contact.feature_b, contact.triangle_b, X_AB, contact.p_ACa,
+                               contact.distance);
+}
+
+}  // namespace internal
 
 std::vector<ContactGeometry> CalcContactRegion(const CollisionGeometry& a,
                                                const math::RigidTransform& X_WA,
                                                const CollisionGeometry& b,
                                                const math::RigidTransform& X_WB, double threshold) {
+  std::vector<internal::RawContact> raw;
+  if (!internal::CalcRawContacts(a, X_WA, b, X_WB, threshold, &raw)) return {};
+  const math::RigidTransform X_AB = X_WA.inverse() * X_WB;
+  std::vector<internal::RawContact> local_minima;
+  for (const auto& contact : raw)
+    if (internal::IsLocalDistanceMinimum(contact, a, b, X_AB)) local_minima.push_back(contact);
   std::vector<ContactGeometry> region;
-  for (const auto& pair : CalcProximityPairs(a, X_WA, b, X_WB, threshold)) {
-    if (pair.distance <= 0) return {};
-    region.push_back({pair.p_WA, pair.p_WB, (pair.p_WA - pair.p_WB).normalized(), pair.distance});
-  }
+  for (const auto& contact :
+       internal::ReduceToPerimeter(internal::RemoveDuplicateContacts(local_minima)))
+    region.push_back({X_WA * contact.p_ACa, X_WA * contact.p_ACb, X_WA.linear() * contact.nhat_A_A,
+                      contact.distance});
   return region;
 }
 
