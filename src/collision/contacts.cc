@@ -6,9 +6,9 @@
 //     (3 to 6), the clipped end points of an edge along a face, else one point
 //     (contact_features.cc). The normal is a face's normal where a point lies inside a face,
 //     else the separation direction; always into A.
-//  3. Fig. 7: a point on an edge or vertex of its triangle survives only if no other triangle
-//     sharing that edge or vertex (on its own mesh) comes nearer to the point's mate, on both
-//     sides: the pair must be a local minimum of the distance between the surfaces.
+//  3. Fig. 7: a point survives only if, on both sides, neither its own triangle nor another
+//     triangle sharing its edge or vertex leads nearer to the point's mate (by a slope above
+//     1e-4): the pair must be a local minimum of the distance between the two surfaces.
 //  4. Duplicates (both points within 1e-6 m, normals' dot > 1 − 1e-6) merge, the nearer kept.
 //  5. Groups of normals with dot > 1 − 1e-3 keep their perimeter: the two end points of a
 //     colinear group, the convex hull vertices of a planar one, seen along the group's normal.
@@ -37,21 +37,30 @@ PlacedTriangle PlaceTriangle(const geometry::TriangleMesh& mesh, int triangle,
   return placed;
 }
 
-// Whether some triangle of `mesh` touching `feature` (other than `own`) is nearer to `q` than
-// `distance` by more than the tolerance.
-bool NeighbourComesNearer(const CollisionGeometry& geometry, const MeshFeature& feature, int own,
-                          const math::RigidTransform& X, const math::Vector3& q, double distance) {
-  if (feature.kind == MeshFeature::Kind::kFace) return false;
+// Whether the contact's own triangle `own`, or another triangle of the mesh touching `feature`,
+// leads from the contact point p toward `q` (the contact's point on the other body): its point c
+// nearest q is nearer than `distance` by more than kLocalMinimumSlope · |c − p|. A slope rather
+// than a distance, because near a minimum the distance changes only to second order. The own
+// triangle matters too: a pair keeps points within the flat tolerance of its minimum, and of a
+// pair tilted by more than that slope only those at the true closest distance are minima.
+bool SurfaceLeadsNearer(const CollisionGeometry& geometry, const MeshFeature& feature, int own,
+                        const math::RigidTransform& X, const math::Vector3& p,
+                        const math::Vector3& q, double distance) {
   const auto& mesh = geometry.mesh();
+  auto nearer = [&](int t) {
+    const math::Vector3 c = ClosestPointOnTriangle(q, PlaceTriangle(mesh, t, X).p);
+    const double gain = distance - (c - q).norm();
+    return gain > kDistanceNoise && gain > kLocalMinimumSlope * (c - p).norm();
+  };
+  if (nearer(own)) return true;
+  if (feature.kind == MeshFeature::Kind::kFace) return false;
   for (const int t : geometry.triangles_of_vertex(feature.vertex[0])) {
     if (t == own) continue;
     const auto& indices = mesh.triangles[t];
     if (feature.kind == MeshFeature::Kind::kEdge &&
         std::find(indices.begin(), indices.end(), feature.vertex[1]) == indices.end())
       continue;
-    const PlacedTriangle neighbour = PlaceTriangle(mesh, t, X);
-    if ((ClosestPointOnTriangle(q, neighbour.p) - q).norm() < distance - kLocalMinimumTolerance)
-      return true;
+    if (nearer(t)) return true;
   }
   return false;
 }
@@ -76,10 +85,11 @@ bool CalcRawContacts(const CollisionGeometry& a, const math::RigidTransform& X_W
 
 bool IsLocalDistanceMinimum(const RawContact& contact, const CollisionGeometry& a,
                             const CollisionGeometry& b, const math::RigidTransform& X_AB) {
-  return !NeighbourComesNearer(a, contact.feature_a, contact.triangle_a,
-                               math::RigidTransform::Identity(), contact.p_ACb, contact.distance) &&
-         !NeighbourComesNearer(b, contact.feature_b, contact.triangle_b, X_AB, contact.p_ACa,
-                               contact.distance);
+  return !SurfaceLeadsNearer(a, contact.feature_a, contact.triangle_a,
+                             math::RigidTransform::Identity(), contact.p_ACa, contact.p_ACb,
+                             contact.distance) &&
+         !SurfaceLeadsNearer(b, contact.feature_b, contact.triangle_b, X_AB, contact.p_ACb,
+                             contact.p_ACa, contact.distance);
 }
 
 }  // namespace internal
