@@ -18,7 +18,7 @@ graspsim_add_layer(io
 find_package(fcl 0.7 REQUIRED)
 graspsim_add_layer(collision
   SOURCES collision/collision_model.cc collision/queries.cc collision/contacts.cc
-          collision/distance_bound.cc
+          collision/distance_bound.cc collision/advance_bound.cc
           collision/contact_features.cc collision/contact_reduction.cc
   PUBLIC_DEPS graspsim::multibody
   PRIVATE_DEPS fcl)

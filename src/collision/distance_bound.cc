@@ -87,7 +87,45 @@ class BoundTraversal {
   bool colliding_ = false;
 };
 
+// Depth-first search for any triangle pair within a distance; boxes farther apart are skipped.
+class WithinSearch {
+ public:
+  WithinSearch(const CollisionGeometry& a, const CollisionGeometry& b,
+               const math::RigidTransform& X_AB, double distance)
+      : a_(*a.bvh()), b_(*b.bvh()), X_AB_(ToFcl(X_AB)), distance_(distance) {}
+
+  bool Run() { return a_.getNumBVs() > 0 && b_.getNumBVs() > 0 && Recurse(0, 0); }
+
+ private:
+  bool Recurse(int node_a, int node_b) {
+    const auto& na = a_.getBV(node_a);
+    const auto& nb = b_.getBV(node_b);
+    if (fcl::distance(X_AB_.linear(), X_AB_.translation(), na.bv, nb.bv) > distance_) return false;
+    if (na.isLeaf() && nb.isLeaf()) {
+      const auto& ia = a_.tri_indices[na.primitiveId()];
+      const auto& ib = b_.tri_indices[nb.primitiveId()];
+      fcl::Vector3d p, q;
+      return fcl::detail::TriangleDistance<double>::triDistance(
+                 a_.vertices[ia[0]], a_.vertices[ia[1]], a_.vertices[ia[2]], b_.vertices[ib[0]],
+                 b_.vertices[ib[1]], b_.vertices[ib[2]], X_AB_, p, q) <= distance_;
+    }
+    const bool split_a = nb.isLeaf() || (!na.isLeaf() && na.bv.size() > nb.bv.size());
+    if (split_a) return Recurse(na.leftChild(), node_b) || Recurse(na.rightChild(), node_b);
+    return Recurse(node_a, nb.leftChild()) || Recurse(node_a, nb.rightChild());
+  }
+
+  const fcl::BVHModel<fcl::OBBRSSd>& a_;
+  const fcl::BVHModel<fcl::OBBRSSd>& b_;
+  const fcl::Transform3d X_AB_;
+  const double distance_;
+};
+
 }  // namespace
+
+bool AreWithin(const CollisionGeometry& a, const math::RigidTransform& X_WA,
+               const CollisionGeometry& b, const math::RigidTransform& X_WB, double distance) {
+  return WithinSearch(a, b, X_WA.inverse() * X_WB, distance).Run();
+}
 
 DistanceBound CalcDistanceBound(const CollisionGeometry& a, const math::RigidTransform& X_WA,
                                 const CollisionGeometry& b, const math::RigidTransform& X_WB,

@@ -1,68 +1,128 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 
 #include "motion/internal_advancement.h"
 
 namespace graspsim::motion::internal {
 namespace {
+struct DebugStats { long adv = 0, exact = 0, steps = 0; double t_adv = 0, t_exact = 0;
+  ~DebugStats() { if (std::getenv("GS_STATS")) std::fprintf(stderr, "advance queries %ld (%.1f us each), exact %ld (%.1f us each), steps %ld\n", adv, adv ? t_adv/adv*1e6 : 0, exact, exact ? t_exact/exact*1e6 : 0, steps); } };
+DebugStats g_debug;
+double Now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// Whether `now` lets some point move faster than `before` did (then old certificates lapse).
+bool Exceeds(const collision::PointSpeedBound& now, const collision::PointSpeedBound& before) {
+  if (now.linear > before.linear || now.rotations.size() != before.rotations.size()) return true;
+  for (size_t i = 0; i < now.rotations.size(); ++i) {
+    const auto &x = now.rotations[i], &y = before.rotations[i];
+    if (x.rate > y.rate || x.point_B != y.point_B || x.axis_B != y.axis_B ||
+        x.about_axis != y.about_axis || x.slack != y.slack)
+      return true;
+  }
+  return false;
 }
+
+}  // namespace
 
 Advancer::Advancer(const Scene& scene, SceneState* state, std::vector<std::pair<int, int>> pairs,
                    const MotionOptions& options)
-    : scene_(scene), state_(state), threshold_(scene.contact_threshold()), options_(options) {
-  const auto& model = scene.collision();
-  const auto& X = state->X_WBody;
+    : scene_(scene),
+      state_(state),
+      speeds_(scene.collision().body_count()),
+      threshold_(scene.contact_threshold()),
+      options_(options) {
   pairs_.reserve(pairs.size());
   for (const auto& [a, b] : pairs) {
     Pair p;
     p.a = a;
     p.b = b;
-    p.lower = collision::CalcRootDistanceBound(model.geometry(a), X[a], model.geometry(b), X[b]);
-    p.upper = kInfinity;
     p.reference = kInfinity;
+    p.floor = threshold_ / 4;
+    p.touching = Within(p, threshold_);
     pairs_.push_back(p);
   }
-  for (auto& p : pairs_)  // pairs near enough to touch now need their true distance
-    if (p.lower <= threshold_) Query(&p, 0);
-  SetSpeeds(0, std::vector<double>(pairs_.size(), 0.0));
+}
+
+double Advancer::ExactDistance(Pair* p) {
+  const auto& model = scene_.collision();
+  const auto& X = state_->X_WBody;
+  const auto bound = collision::CalcDistanceBound(model.geometry(p->a), X[p->a],
+                                                  model.geometry(p->b), X[p->b], 0.0,
+                                                  p->hint_a, p->hint_b);
+  ++queries_;
+  p->hint_a = bound.triangle_a;
+  p->hint_b = bound.triangle_b;
+  return bound.upper;
+}
+
+bool Advancer::Within(const Pair& p, double distance) const {
+  const auto& model = scene_.collision();
+  const auto& X = state_->X_WBody;
+  if (collision::CalcRootDistanceBound(model.geometry(p.a), X[p.a], model.geometry(p.b), X[p.b]) >
+      distance)
+    return false;
+  return collision::AreWithin(model.geometry(p.a), X[p.a], model.geometry(p.b), X[p.b], distance);
+}
+
+void Advancer::CertifyByRoots(Pair* p, double s) {
+  const auto& model = scene_.collision();
+  const auto& X = state_->X_WBody;
+  const auto &va = speeds_[p->a], &vb = speeds_[p->b];
+  const double speed = va.SpeedOfBall(math::Vector3::Zero(), scene_.mesh_radius(p->a)) +
+                       vb.SpeedOfBall(math::Vector3::Zero(), scene_.mesh_radius(p->b));
+  const double d =
+      collision::CalcRootDistanceBound(model.geometry(p->a), X[p->a], model.geometry(p->b), X[p->b]);
+  p->certified_until = speed > 0 ? s + std::max(0.0, d - p->floor) / speed : kInfinity;
+  p->refined = false;
 }
 
 void Advancer::Query(Pair* p, double s) {
   const auto& model = scene_.collision();
   const auto& X = state_->X_WBody;
-  // Far pairs need only a rough bound: their steps are long anyway.
-  const double relative_error = p->exact && p->upper > 20 * threshold_ ? 4 * options_.relative_error
-                                                                       : options_.relative_error;
-  auto bound = collision::CalcDistanceBound(model.geometry(p->a), X[p->a], model.geometry(p->b),
-                                            X[p->b], relative_error, p->hint_a, p->hint_b);
-  // Within the threshold, decisions (touching, coming closer) need the true distance.
-  if (relative_error > 0 && bound.lower <= threshold_)
-    bound = collision::CalcDistanceBound(model.geometry(p->a), X[p->a], model.geometry(p->b),
-                                         X[p->b], 0.0, bound.triangle_a, bound.triangle_b);
+  // Far pairs need only a rough certificate: their steps are long anyway.
+  const double relative_error = p->refined && p->distance > 20 * threshold_
+                                    ? 4 * options_.relative_error
+                                    : options_.relative_error;
+  const double t0 = Now();
+  const auto bound = collision::CalcAdvanceBound(
+      model.geometry(p->a), X[p->a], speeds_[p->a], model.geometry(p->b), X[p->b], speeds_[p->b],
+      p->floor, relative_error, p->hint_a, p->hint_b);
+  g_debug.adv++; g_debug.t_adv += Now() - t0;
+  if (std::getenv("GS_TRACE")) std::fprintf(stderr, "adv %d-%d s=%.5f step=%.5f d=%.4fmm floor=%.4f\n", p->a, p->b, s, bound.step, bound.distance*1e3, p->floor*1e3);
+  ++queries_;
   p->hint_a = bound.triangle_a;
   p->hint_b = bound.triangle_b;
-  ++queries_;
-  p->lower = bound.lower;
-  p->upper = bound.upper;
+  p->certified_until = s + bound.step;
+  p->refined = true;
   p->s_query = s;
-  p->exact = true;
-  if (p->upper > threshold_) p->reference = kInfinity;  // apart again: a new touch is a contact
+  p->distance = bound.distance;
 }
 
-void Advancer::SetSpeeds(double s, const std::vector<double>& speeds) {
-  for (size_t i = 0; i < pairs_.size(); ++i) {
-    Pair& p = pairs_[i];
-    const bool fresh = p.exact && p.s_query == s;
-    p.lower = std::max(0.0, LowerAt(p, s));
-    p.s_query = s;
-    p.exact = fresh;
-    p.speed = speeds[i];
-    // A pair that touches now may approach only to half its distance per step, and only
-    // coming closer than it is now counts as a new contact.
-    if (fresh) p.reference = p.upper;
-    p.floor = std::min(threshold_ / 4, p.lower / 2);
+void Advancer::SetSpeeds(double s, std::vector<collision::PointSpeedBound> speeds) {
+  std::vector<bool> faster(speeds.size());
+  for (size_t b = 0; b < speeds.size(); ++b) faster[b] = Exceeds(speeds[b], speeds_[b]);
+  speeds_ = std::move(speeds);
+  for (auto& p : pairs_) {
+    const bool now_moving = speeds_[p.a].moves() || speeds_[p.b].moves();
+    p.reference = std::numeric_limits<double>::infinity();
+    p.floor = threshold_ / 4;
+    if (p.touching && now_moving) {
+      // Touching as it starts to move: it may approach only to half its distance, and only
+      // coming closer than it is now counts as a new contact.
+      p.reference = ExactDistance(&p);
+      p.floor = std::min(threshold_ / 4, p.reference / 2);
+    }
+    if (!now_moving) {
+      p.certified_until = kInfinity;
+    } else if (faster[p.a] || faster[p.b] || std::isinf(p.certified_until)) {
+      CertifyByRoots(&p, s);
+    }
   }
 }
 
@@ -70,32 +130,46 @@ Advancer::Outcome Advancer::Advance(double s, double s_end,
                                     const std::function<void(double)>& set_pose) {
   while (true) {
     int limiting = -1;
-    double best_step = kInfinity;
-    for (size_t i = 0; i < pairs_.size(); ++i) {
-      const Pair& p = pairs_[i];
-      if (p.speed <= 0) continue;
-      const double step = (LowerAt(p, s) - p.floor) / p.speed;
-      if (step < best_step) {
-        best_step = step;
+    double until = kInfinity;
+    for (size_t i = 0; i < pairs_.size(); ++i)
+      if (pairs_[i].certified_until < until) {
+        until = pairs_[i].certified_until;
         limiting = static_cast<int>(i);
       }
-    }
-    if (limiting < 0) {
+    if (limiting < 0 || until >= s_end) {
       if (s != s_end) set_pose(s_end);
       return {s_end, false, false, -1};
     }
     Pair& p = pairs_[limiting];
-    if (!p.exact || p.s_query != s) {
+    if (!p.refined || p.s_query != s) {
       Query(&p, s);
-      if (p.upper <= 0) return {s, true, false, limiting};  // unsound bounds; stop safely
+      if (p.distance <= 0) return {s, true, false, limiting};  // unsound bounds; stop safely
+      if (p.certified_until <= s) return {s, true, false, limiting};  // edging closer
+      if (p.distance <= threshold_) {
+        bool contact;
+        if (std::isfinite(p.reference)) {
+          const double d = ExactDistance(&p);
+          contact = d <= threshold_ / 2 && d < p.reference - 1e-2 * threshold_;
+        } else {
+          contact = p.distance <= threshold_ / 2 || Within(p, threshold_ / 2);
+        }
+        if (contact) return {s, true, false, limiting};
+      } else if (p.touching) {
+        p.touching = false;  // apart again: a new touch is a contact
+        p.reference = kInfinity;
+      }
       continue;
     }
-    const bool closer_than_before = p.upper < p.reference - 1e-2 * threshold_;
-    if (p.upper <= threshold_ / 2 && closer_than_before) return {s, true, false, limiting};
-    if (best_step <= 0) return {s, true, false, limiting};  // a touching pair edging closer
     if (++steps_ > options_.max_steps) return {s, false, true, -1};
-    const double next = std::min(s + best_step, s_end);
+    const double next = std::min(p.certified_until, s_end);
     set_pose(next);
+    if (std::getenv("GS_CHECK")) {
+      const auto& model = scene_.collision();
+      const auto& X = state_->X_WBody;
+      for (const auto& q : pairs_)
+        if (collision::CalcCollision(model.geometry(q.a), X[q.a], model.geometry(q.b), X[q.b]))
+          std::fprintf(stderr, "COLLISION %d-%d after step %g->%g limited by %d-%d; its cert %g refined %d sq %g floor %g ref %g dist %g touching %d\n", q.a, q.b, s, next, p.a, p.b, q.certified_until, q.refined, q.s_query, q.floor, q.reference, q.distance, q.touching);
+    }
     s = next;
     if (s >= s_end) return {s_end, false, false, -1};
   }
@@ -105,9 +179,8 @@ std::vector<int> Advancer::TouchingPairs(double s) {
   std::vector<int> touching;
   for (size_t i = 0; i < pairs_.size(); ++i) {
     Pair& p = pairs_[i];
-    if (LowerAt(p, s) > threshold_) continue;
-    if (!p.exact || p.s_query != s) Query(&p, s);
-    if (p.upper <= threshold_ && p.upper > 0) touching.push_back(static_cast<int>(i));
+    p.touching = (p.refined && p.s_query == s && p.distance <= threshold_) || Within(p, threshold_);
+    if (p.touching) touching.push_back(static_cast<int>(i));
   }
   return touching;
 }
@@ -121,8 +194,7 @@ bool Advancer::AnyColliding() {
   return false;
 }
 
-std::vector<std::pair<int, int>> PairsWithMoving(const Scene& scene,
-                                                 const std::vector<bool>& moving,
+std::vector<std::pair<int, int>> PairsWithMoving(const Scene& scene, const std::vector<bool>& moving,
                                                  bool rigid_group) {
   std::vector<std::pair<int, int>> pairs;
   for (const auto& [a, b] : scene.collision().candidate_pairs()) {
@@ -142,10 +214,11 @@ void RefreshContacts(const Scene& scene, SceneState* state, Advancer* advancer, 
     watched[a * n + b] = watched[b * n + a] = true;
   }
   auto& contacts = state->contacts;
-  contacts.erase(
-      std::remove_if(contacts.begin(), contacts.end(),
-                     [&](const collision::Contact& c) { return watched[c.body * n + c.other]; }),
-      contacts.end());
+  contacts.erase(std::remove_if(contacts.begin(), contacts.end(),
+                                [&](const collision::Contact& c) {
+                                  return watched[c.body * n + c.other];
+                                }),
+                 contacts.end());
   for (int i : advancer->TouchingPairs(s)) {
     const auto [a, b] = advancer->pair(i);
     for (auto& contact :

@@ -59,14 +59,26 @@ MotionResult MoveRigidly(const Scene& scene, SceneState* state, const std::vecto
     result.message = "the moving bodies interpenetrate another body before moving";
     return result;
   }
-  std::vector<double> speeds(advancer.pair_count());
-  const double v = path.v_W.norm(), w = path.w_W.norm();
-  for (int i = 0; i < advancer.pair_count(); ++i) {
-    const auto [a, b] = advancer.pair(i);
-    const int moving = carried[a] ? a : b;
-    speeds[i] = v + w * ((X[moving].translation() - origin).norm() + scene.mesh_radius(moving));
+  // Points of a carried body move at v + ω × (p − origin): |v| plus |ω| × their distance from
+  // the rotation axis through the moving frame's origin, an axis fixed in the body frame.
+  std::vector<collision::PointSpeedBound> speeds(scene.collision().body_count());
+  const double w = path.w_W.norm();
+  for (size_t b = 0; b < carried.size(); ++b) {
+    if (!carried[b]) continue;
+    auto& speed = speeds[b];
+    speed.linear = path.v_W.norm();
+    if (speed.linear > 0) speed.linear_direction = path.v_W / speed.linear;
+    speed.linear_fixed_in_world = true;
+    speed.angular_speed = w;
+    if (w > 0) {
+      collision::PointSpeedBound::Rotation rotation;
+      rotation.rate = w;
+      rotation.point_B = X[b].inverse() * origin;
+      rotation.axis_B = X[b].linear().transpose() * (path.w_W / w);
+      speed.rotations.push_back(rotation);
+    }
   }
-  advancer.SetSpeeds(0, speeds);
+  advancer.SetSpeeds(0, std::move(speeds));
   const auto outcome = advancer.Advance(0, 1, [&](double s) { place(path.At(s)); });
   internal::RefreshContacts(scene, state, &advancer, outcome.s, options);
   result.fraction = outcome.s;

@@ -21,11 +21,6 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr int kStoppedUp = 1, kStoppedDown = 2;
 int StopBit(double rate) { return rate > 0 ? kStoppedUp : kStoppedDown; }
 
-double MaxAbsD(const multibody::JointModel& joint) {
-  if (joint.type == JointType::kRevolute) return std::abs(joint.d);
-  return std::max(std::abs(joint.min_value + joint.offset),
-                  std::abs(joint.max_value + joint.offset));
-}
 
 class DofMotion {
  public:
@@ -44,7 +39,7 @@ class DofMotion {
   void ComputeJointRates();
   bool ApplyContactStops(int event_pair);
   void StopChainAt(int chain, int link);
-  std::vector<double> PairSpeeds() const;
+  std::vector<collision::PointSpeedBound> BodySpeeds();
   double NextEventTime() const;
   void Place(double s);
   void Commit(double s);
@@ -63,7 +58,7 @@ class DofMotion {
   std::vector<std::vector<int>> stopped_;                // [chain][joint] bits
   std::vector<std::vector<double>> q_rate_;              // [chain][joint]
   std::vector<std::vector<Vector3>> axis_W_, origin_W_;  // frame before each joint
-  std::vector<double> body_speed_;                       // per collision body, per unit time
+  std::vector<bool> body_moving_;  // per collision body
   std::vector<int> body_chain_, body_link_;              // link bodies of this robot
   std::vector<bool> carried_by_end_;  // bodies of robots mounted on a chain end (body_chain_ = it)
   std::vector<bool> moving_candidate_;
@@ -196,7 +191,7 @@ bool DofMotion::ApplyContactStops(int event_pair) {
   if (event_pair >= 0) {
     const auto [a, b] = advancer_->pair(event_pair);
     for (int body : {a, b})
-      if (body_chain_[body] >= 0 && body_speed_[body] > 0) {
+      if (body_chain_[body] >= 0 && body_moving_[body]) {
         auto before = stopped_;
         StopChainAt(body_chain_[body], body_link_[body]);
         changed |= before != stopped_;
@@ -230,11 +225,42 @@ bool DofMotion::ApplyContactStops(int event_pair) {
   return changed;
 }
 
-std::vector<double> DofMotion::PairSpeeds() const {
-  std::vector<double> speeds(advancer_->pair_count());
-  for (int i = 0; i < advancer_->pair_count(); ++i) {
-    const auto [a, b] = advancer_->pair(i);
-    speeds[i] = body_speed_[a] + body_speed_[b];
+// Point-speed bounds per unit time from the joint rates: each moving joint of a link's chain
+// contributes its rate times the link's reach from that joint (Scene::joint_motions); bodies of
+// robots mounted on a chain's end ride on its last link.
+std::vector<collision::PointSpeedBound> DofMotion::BodySpeeds() {
+  const int n = scene_.collision().body_count();
+  std::vector<collision::PointSpeedBound> speeds(n);
+  body_moving_.assign(n, false);
+  for (int b = 0; b < n; ++b) {
+    const int c = body_chain_[b];
+    if (c < 0) continue;
+    const int l = body_link_[b];
+    math::RigidTransform X_BLink = math::RigidTransform::Identity();
+    if (carried_by_end_[b])
+      X_BLink = state_->X_WBody[b].inverse() * state_->poses.robots[robot_].X_WLink[c][l];
+    const auto& motions = scene_.joint_motions(robot_, c, l);
+    auto& speed = speeds[b];
+    int sliding_joints = 0;
+    for (size_t j = 0; j < motions.size(); ++j) {
+      const double rate = std::abs(q_rate_[c][j]);
+      if (motions[j].prismatic) {
+        speed.linear += rate;
+        if (rate > 0) ++sliding_joints;
+        // Only the last joint's sliding direction is fixed in the link.
+        if (rate > 0 && j + 1 == motions.size())
+          speed.linear_direction = X_BLink.linear() * motions[j].rotation.axis_B;
+        continue;
+      }
+      speed.angular_speed += rate;
+      auto rotation = motions[j].rotation;
+      rotation.rate = rate;
+      rotation.point_B = X_BLink * rotation.point_B;
+      rotation.axis_B = X_BLink.linear() * rotation.axis_B;
+      speed.rotations.push_back(rotation);
+    }
+    if (sliding_joints != 1) speed.linear_direction.setZero();
+    body_moving_[b] = speed.moves();
   }
   return speeds;
 }
@@ -301,43 +327,16 @@ MotionResult DofMotion::Run(const std::vector<double>& targets, const std::vecto
     result.message = "robot " + model_.name + " interpenetrates another body before moving";
     return result;
   }
-  const int n = scene_.collision().body_count();
   bool contact_made = false, failsafe = false;
   int event_pair = -1;
   for (int event = 0; event < options_.max_steps; ++event) {
     ApplyContactStops(event_pair);
     event_pair = -1;
-    // Point speed bounds per unit time from the joint rates.
-    body_speed_.assign(n, 0);
-    std::vector<double> end_speed(model_.chains.size(), 0);
-    for (int b = 0; b < n; ++b) {
-      if (body_chain_[b] < 0 || carried_by_end_[b]) continue;
-      const int c = body_chain_[b], l = body_link_[b];
-      for (int j = 0; j <= model_.chains[c].links[l].last_joint; ++j) {
-        const double rate = std::abs(q_rate_[c][j]);
-        if (rate == 0) continue;
-        body_speed_[b] += model_.chains[c].joints[j].type == JointType::kRevolute
-                              ? rate * scene_.lever_bound(robot_, c, j, l)
-                              : rate;
-      }
-    }
-    for (int b = 0; b < n; ++b) {
-      if (!carried_by_end_[b]) continue;
-      const int c = body_chain_[b];
-      const auto& chain = model_.chains[c];
-      const auto& X_WEnd = state_->poses.robots[robot_].X_WLink[c].back();
-      double reach =
-          (state_->X_WBody[b].translation() - X_WEnd.translation()).norm() + scene_.mesh_radius(b);
-      for (int j = chain.links.back().last_joint; j >= 0; --j) {
-        reach += std::hypot(chain.joints[j].a, MaxAbsD(chain.joints[j]));
-        const double rate = std::abs(q_rate_[c][j]);
-        body_speed_[b] += chain.joints[j].type == JointType::kRevolute ? rate * reach : rate;
-      }
-    }
+    const auto speeds = BodySpeeds();
     const bool any_moving = std::any_of(effective_rate_.begin(), effective_rate_.end(),
                                         [](double r) { return r != 0; });
     if (!any_moving) break;
-    advancer_->SetSpeeds(s_, PairSpeeds());
+    advancer_->SetSpeeds(s_, speeds);
     const double s_end = s_ + NextEventTime();
     const auto outcome = advancer_->Advance(s_, s_end, [&](double s) { Place(s); });
     Commit(outcome.s);

@@ -1,6 +1,6 @@
-// Conservative advancement along a one-parameter path: each candidate pair keeps a lower bound on
-// its distance and a bound on how fast the path parameter s can close it; the path advances by
-// the largest step no pair can use up, re-querying only the pair that limits the step.
+// Conservative advancement along a one-parameter path s: each watched pair is certified free of
+// contact up to some s; the path advances to the smallest certificate, and only the pair that
+// limits it is queried again (CalcAdvanceBound, with per-box speed bounds).
 #pragma once
 
 #include <functional>
@@ -13,16 +13,17 @@ namespace graspsim::motion::internal {
 
 class Advancer {
  public:
-  /// `pairs` of collision bodies to watch; poses are read from state->X_WBody.
+  /// `pairs` of collision bodies to watch; poses are read from state->X_WBody at s = 0.
   Advancer(const Scene& scene, SceneState* state, std::vector<std::pair<int, int>> pairs,
            const MotionOptions& options);
 
   int pair_count() const { return static_cast<int>(pairs_.size()); }
   std::pair<int, int> pair(int i) const { return {pairs_[i].a, pairs_[i].b}; }
 
-  /// From s on, pair i's distance shrinks by at most speeds[i] per unit of s. Pairs touching now
-  /// may move apart or slide, but a touching pair that comes closer stops the advance.
-  void SetSpeeds(double s, const std::vector<double>& speeds);
+  /// From s on, the points of collision body b move no faster than speeds[b] (per unit of s;
+  /// one per body, empty for bodies at rest). Pairs touching now may move apart or slide, but a
+  /// touching pair that comes closer stops the advance.
+  void SetSpeeds(double s, std::vector<collision::PointSpeedBound> speeds);
 
   struct Outcome {
     double s = 0;
@@ -44,21 +45,26 @@ class Advancer {
  private:
   struct Pair {
     int a = 0, b = 0;
-    double lower = 0;  // lower bound on the distance at s_query
-    double upper = 0;  // a true distance at s_query when exact
-    double s_query = 0;
-    double speed = 0;
-    bool exact = false;
-    double floor = 0;      // distance the pair may shrink to in one step
-    double reference = 0;  // distance when last re-based: a touching pair may not go below it
+    double certified_until = 0;  // s up to which the pair cannot come within `floor`
+    bool refined = false;        // certified by a full query at s_query (else by root boxes)
+    double s_query = -1;
+    double distance = 0;  // of the closest triangle pair met at s_query (≥ the true distance)
+    bool touching = false;  // within the threshold when last looked at
+    double floor = 0;       // distance the pair may shrink to
+    // True distance when it was touching and started to move: it may only move apart or slide,
+    // and coming closer than this is a new contact.
+    double reference = 0;
     int hint_a = -1, hint_b = -1;  // closest triangles at the last query
   };
-  double LowerAt(const Pair& p, double s) const { return p.lower - p.speed * (s - p.s_query); }
   void Query(Pair* p, double s);
+  void CertifyByRoots(Pair* p, double s);
+  double ExactDistance(Pair* p);
+  bool Within(const Pair& p, double distance) const;
 
   const Scene& scene_;
   SceneState* state_;
   std::vector<Pair> pairs_;
+  std::vector<collision::PointSpeedBound> speeds_;
   double threshold_;
   MotionOptions options_;
   int queries_ = 0;
@@ -67,8 +73,8 @@ class Advancer {
 
 /// Candidate pairs of the scene with at least one body in `moving`; with `rigid_group`, pairs
 /// whose bodies both move are left out (they move together).
-std::vector<std::pair<int, int>> PairsWithMoving(const Scene& scene,
-                                                 const std::vector<bool>& moving, bool rigid_group);
+std::vector<std::pair<int, int>> PairsWithMoving(const Scene& scene, const std::vector<bool>& moving,
+                                                 bool rigid_group);
 
 /// Replaces the state's contacts of the advancer's pairs by those touching now.
 void RefreshContacts(const Scene& scene, SceneState* state, Advancer* advancer, double s,

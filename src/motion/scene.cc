@@ -8,52 +8,41 @@ namespace {
 
 using collision::BodyRef;
 
-double MaxNorm(const geometry::TriangleMesh& mesh, const math::RigidTransform& X) {
+double MaxNorm(const geometry::TriangleMesh& mesh) {
   double r = 0;
-  for (const auto& p : mesh.vertices) r = std::max(r, (X * p).norm());
-  return r;
-}
-
-double MaxAxisDistance(const geometry::TriangleMesh& mesh, const math::RigidTransform& X) {
-  double r = 0;
-  for (const auto& p : mesh.vertices) r = std::max(r, (X * p).head<2>().norm());
+  for (const auto& p : mesh.vertices) r = std::max(r, p.norm());
   return r;
 }
 
 // Largest |d| a joint's DH translation along z can take.
 double MaxAbsD(const multibody::JointModel& joint) {
   if (joint.type == multibody::JointType::kRevolute) return std::abs(joint.d);
-  return std::max(std::abs(joint.min_value + joint.offset),
-                  std::abs(joint.max_value + joint.offset));
+  return std::max(std::abs(joint.min_value + joint.offset), std::abs(joint.max_value + joint.offset));
 }
 
-// Levers of one link about every joint up to its last, from the link mesh (in the link frame, the
-// frame after its last joint). θ rotates about the joint axis, so it changes no distance to that
-// axis; the other DH terms are applied. For earlier joints, the distance to their axis is bounded
-// by the distance to their frame origin, which the chain of DH translations bounds.
-std::vector<double> LinkLevers(const multibody::ChainModel& chain, int link) {
-  const auto& mesh = *chain.links[link].body.mesh;
+// θ turns about the last joint's axis and so changes no distance to it: that joint's term is
+// exact. Points of the link reach an earlier joint's axis no farther than the last joint's frame
+// origin plus the DH lengths in between, whatever the joints between do.
+std::vector<Scene::JointMotion> LinkJointMotions(const multibody::ChainModel& chain, int link) {
   const int last = chain.links[link].last_joint;
-  std::vector<double> lever(last + 1, 0.0);
   const auto& joint = chain.joints[last];
-  const math::RigidTransform X_no_theta =
-      math::CalcDhTransform(0, 0, joint.a, joint.alpha);  // Tx(a)·Rx(α); Tz(d) added below
-  double reach;  // max distance of the link's points from the origin of the last joint's frame
-  if (joint.type == multibody::JointType::kRevolute) {
-    math::RigidTransform X = math::RigidTransform::Identity();
-    X.translation().z() = joint.d;
-    X = X * X_no_theta;
-    lever[last] = MaxAxisDistance(mesh, X);
-    reach = MaxNorm(mesh, X);
-  } else {
-    reach = MaxNorm(mesh, X_no_theta) + MaxAbsD(joint);
-    lever[last] = reach;  // unused for a prismatic joint
+  const bool last_revolute = joint.type == multibody::JointType::kRevolute;
+  // Link frame ← frame before the last joint, without θ (and without d when it varies).
+  const math::RigidTransform X_PreLink =
+      math::CalcDhTransform(0, last_revolute ? joint.d : 0, joint.a, joint.alpha);
+  const math::RigidTransform X_LinkPre = X_PreLink.inverse();
+  std::vector<Scene::JointMotion> motions(last + 1);
+  double slack = last_revolute ? 0 : MaxAbsD(joint);
+  for (int j = last; j >= 0; --j) {
+    auto& motion = motions[j];
+    motion.prismatic = chain.joints[j].type == multibody::JointType::kPrismatic;
+    motion.rotation.point_B = X_LinkPre.translation();
+    motion.rotation.axis_B = X_LinkPre.linear().col(2);
+    motion.rotation.about_axis = j == last;
+    if (j < last) slack += std::hypot(chain.joints[j].a, MaxAbsD(chain.joints[j]));
+    motion.rotation.slack = j == last ? 0 : slack;
   }
-  for (int j = last - 1; j >= 0; --j) {
-    reach += std::hypot(chain.joints[j].a, MaxAbsD(chain.joints[j]));
-    lever[j] = reach;
-  }
-  return lever;
+  return motions;
 }
 
 }  // namespace
@@ -65,17 +54,17 @@ Scene::Scene(multibody::World world) : world_(std::move(world)), collision_(worl
     world_body_.push_back(collision_.FindBody({BodyRef::Kind::kWorldBody, static_cast<int>(b)}));
   const int robots = static_cast<int>(model.robots.size());
   link_body_.resize(robots);
-  lever_.resize(robots);
+  joint_motions_.resize(robots);
   for (int r = 0; r < robots; ++r) {
     const auto& robot = *model.robots[r].model;
     palm_body_.push_back(collision_.FindBody({BodyRef::Kind::kRobotPalm, r, -1, 0}));
     link_body_[r].resize(robot.chains.size());
-    lever_[r].resize(robot.chains.size());
+    joint_motions_[r].resize(robot.chains.size());
     for (size_t c = 0; c < robot.chains.size(); ++c)
       for (size_t l = 0; l < robot.chains[c].links.size(); ++l) {
         link_body_[r][c].push_back(collision_.FindBody(
             {BodyRef::Kind::kRobotLink, r, static_cast<int>(c), static_cast<int>(l)}));
-        lever_[r][c].push_back(LinkLevers(robot.chains[c], static_cast<int>(l)));
+        joint_motions_[r][c].push_back(LinkJointMotions(robot.chains[c], static_cast<int>(l)));
       }
   }
   const int bodies = collision_.body_count();
@@ -122,7 +111,7 @@ Scene::Scene(multibody::World world) : world_(std::move(world)), collision_(worl
         body = model.connections[ref.index].mount.get();
         break;
     }
-    mesh_radius_[b] = MaxNorm(*body->mesh, math::RigidTransform::Identity());
+    mesh_radius_[b] = MaxNorm(*body->mesh);
   }
 }
 

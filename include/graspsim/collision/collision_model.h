@@ -94,9 +94,63 @@ struct DistanceBound {
 DistanceBound CalcDistanceBound(const CollisionGeometry& a, const math::RigidTransform& X_WA,
                                 const CollisionGeometry& b, const math::RigidTransform& X_WB,
                                 double relative_error, int hint_a = -1, int hint_b = -1);
+/// Whether some triangle pair of the two placed meshes is within `distance` (m); stops at the
+/// first one found, so it is far cheaper than a distance query when the answer is yes.
+bool AreWithin(const CollisionGeometry& a, const math::RigidTransform& X_WA,
+               const CollisionGeometry& b, const math::RigidTransform& X_WB, double distance);
 /// A lower bound from the two root bounding volumes alone (a few dozen flops).
 double CalcRootDistanceBound(const CollisionGeometry& a, const math::RigidTransform& X_WA,
                              const CollisionGeometry& b, const math::RigidTransform& X_WB);
+
+/// How fast points of a moving body can go, per unit of a path parameter, in the body frame: a
+/// linear velocity plus, per rotation, rate × (distance from its axis, or from a point, + slack).
+/// Knowing directions lets a bound along a separating direction n be far tighter than the speed:
+/// a finger sliding past an object at 8 mm does not close on it.
+struct PointSpeedBound {
+  struct Rotation {
+    double rate = 0;                                ///< rad per unit of the path parameter
+    math::Vector3 point_B = math::Vector3::Zero();  ///< on the axis (or the point)
+    math::Vector3 axis_B = math::Vector3::UnitZ();  ///< unit, fixed in the body; if about_axis
+    bool about_axis = true;  ///< distance from the axis; otherwise from the point (no direction)
+    double slack = 0;        ///< m added to that distance
+  };
+  double linear = 0;  ///< speed of the translation part
+  /// Unit direction of the translation, or zero when unknown: in the world frame when
+  /// linear_fixed_in_world (a straight path; its component along a world direction does not
+  /// change as the body turns), else fixed in the body frame (a prismatic joint's axis).
+  math::Vector3 linear_direction = math::Vector3::Zero();
+  bool linear_fixed_in_world = false;
+  /// Bound on how fast the body frame turns (rad per unit of the path parameter): how fast a
+  /// world direction turns in the body frame, which erodes directional bounds over a step.
+  double angular_speed = 0;
+  std::vector<Rotation> rotations;
+
+  bool moves() const;
+  /// Bound on the speed of every point within `radius` of c_B.
+  double SpeedOfBall(const math::Vector3& c_B, double radius) const;
+  /// Bound on the speed along the world direction that is n_B (unit) in the body frame at the
+  /// start, for every point within `radius` of c_B: at most rate0 + growth·s after s. R_WB is
+  /// the body's orientation now (for a translation direction given in the world).
+  void SpeedOfBallAlong(const math::Vector3& c_B, double radius, const math::Vector3& n_B,
+                        const math::Matrix3& R_WB, double* rate0, double* growth) const;
+};
+
+/// How far along a path two moving meshes are certainly apart by more than `floor`: a step of
+/// the path parameter during which no point pair can close the gap, found over both
+/// hierarchies with each bounding volume's own speed bound (tighter near a rotation axis than
+/// one bound for the whole body). `distance` is that of the closest triangle pair met (an
+/// upper bound on the true distance); interpenetrating meshes give step 0, colliding.
+struct AdvanceBound {
+  double step = 0;
+  double distance = 0;
+  int triangle_a = -1, triangle_b = -1;
+  bool colliding = false;
+};
+AdvanceBound CalcAdvanceBound(const CollisionGeometry& a, const math::RigidTransform& X_WA,
+                              const PointSpeedBound& speed_a, const CollisionGeometry& b,
+                              const math::RigidTransform& X_WB, const PointSpeedBound& speed_b,
+                              double floor, double relative_error, int hint_a = -1,
+                              int hint_b = -1);
 
 /// A pair of triangles (indices into each mesh) closer than a threshold, with their distance.
 struct TrianglePair {

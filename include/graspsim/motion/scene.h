@@ -37,11 +37,17 @@ class Scene {
 
   /// Farthest point of collision body b's mesh from its own frame origin (m).
   double mesh_radius(int body) const { return mesh_radius_.at(body); }
-  /// Bound on the distance of any point of link l (chain c of robot r) from the axis of joint j
-  /// of that chain (j ≤ the link's last joint), whatever the joint values: the lever arm that
-  /// turns a joint rate into a point speed.
-  double lever_bound(int robot, int chain, int joint, int link) const {
-    return lever_.at(robot).at(chain).at(link).at(joint);
+  /// How joint j of chain c (j ≤ the link's last joint) moves the points of link l of robot r,
+  /// whatever the joint values, as a rotation term of a point-speed bound (in the link frame,
+  /// rate 0): about the last joint's own axis exactly, about an earlier joint through the
+  /// distance to the last joint's frame origin plus the DH lengths between (prismatic joints
+  /// translate: `prismatic`).
+  struct JointMotion {
+    collision::PointSpeedBound::Rotation rotation;
+    bool prismatic = false;
+  };
+  const std::vector<JointMotion>& joint_motions(int robot, int chain, int link) const {
+    return joint_motions_.at(robot).at(chain).at(link);
   }
 
  private:
@@ -53,7 +59,7 @@ class Scene {
   std::vector<std::vector<int>> carried_;
   std::vector<std::vector<bool>> carries_;
   std::vector<double> mesh_radius_;
-  std::vector<std::vector<std::vector<std::vector<double>>>> lever_;  // [robot][chain][link][joint]
+  std::vector<std::vector<std::vector<std::vector<JointMotion>>>> joint_motions_;  // [r][c][l][j]
 };
 
 /// Where everything of a scene is, and what touches what: one per thread.
