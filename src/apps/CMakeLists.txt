@@ -6,7 +6,9 @@ add_executable(graspsim-cli
   export_command.cc
   info_report.cc
   json_output.cc
-  text_output.cc)
+  text_output.cc
+  text_units.cc
+  json_values.cc)
 target_link_libraries(graspsim-cli PRIVATE graspsim::core graspsim::io_inventor CLI11::CLI11
   nlohmann_json::nlohmann_json)
 target_compile_definitions(graspsim-cli PRIVATE GRASPSIM_VERSION="${PROJECT_VERSION}")

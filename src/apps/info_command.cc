@@ -5,6 +5,7 @@
 #include "graspsim/io/graspit_files.h"
 #include "info_report.h"
 #include "json_output.h"
+#include "json_values.h"
 #include "text_output.h"
 
 namespace graspsim::cli {
@@ -30,9 +31,7 @@ void RunInfoCommand(const InfoCommandOptions& options, std::ostream& out) {
 
   std::ostringstream text;
   if (options.json) {
-    // Replace invalid UTF-8 (a file name, say) rather than throw: the report is still useful.
-    text << ToJson(report).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace)
-         << "\n";
+    text << DumpDocument(ToJson(report));
   } else {
     WriteText(report, text);
   }

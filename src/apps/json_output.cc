@@ -2,18 +2,15 @@
 
 #include <string>
 
+#include "json_values.h"
+
 namespace graspsim::cli {
 namespace {
 
-// Keys in the order docs/cli.md lists them, which reads better than alphabetical.
-using json = nlohmann::ordered_json;
+using json = Json;
+using cli::ToJson;  // the vector form, beside the overloads below
 
-json ToJson(const math::Vector3& v) { return json::array({v.x(), v.y(), v.z()}); }
-
-json ToJson(const PoseReport& pose) {
-  return {{"position", ToJson(pose.p_W)},
-          {"quaternion", json::array({pose.R_W.w(), pose.R_W.x(), pose.R_W.y(), pose.R_W.z()})}};
-}
+json ToJson(const PoseReport& pose) { return PoseJson(pose.p_W, pose.R_W); }
 
 const char* DofTypeCode(multibody::DofType type) {
   // The letters of GraspIt!'s <dof type="...">.

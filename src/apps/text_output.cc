@@ -6,53 +6,12 @@
 #include <string>
 
 #include "graspsim/io/graspit_units.h"
+#include "text_units.h"
 
 namespace graspsim::cli {
 namespace {
 
-/// Six significant digits are plenty to read; --json has full precision. Adding 0.0 turns -0
-/// into 0, which only confuses a reader.
-std::string Number(double x) {
-  std::ostringstream out;
-  out.precision(6);
-  out << x + 0.0;
-  return out.str();
-}
-
-/// Components below 1e-9 of the largest are the rounding of transform arithmetic (1e-16 off an
-/// axis, 1e-22 kg·m² products of inertia on a symmetric body): shown as 0.
-template <typename Matrix>
-Matrix WithoutRoundingNoise(Matrix m) {
-  const double scale = m.cwiseAbs().maxCoeff();
-  for (int i = 0; i < m.size(); ++i)
-    if (std::abs(m(i)) < 1e-9 * scale) m(i) = 0;
-  return m;
-}
-
-std::string Millimetres(double metres) { return Number(io::MetresToMillimetres(metres)) + " mm"; }
-std::string Degrees(double radians) { return Number(io::RadiansToDegrees(radians)) + " deg"; }
-std::string Grams(double kilograms) { return Number(io::KilogramsToGrams(kilograms)) + " g"; }
-
-std::string MillimetreVector(const math::Vector3& p) {
-  const math::Vector3 metres = WithoutRoundingNoise(p);
-  return "(" + Number(io::MetresToMillimetres(metres.x())) + ", " +
-         Number(io::MetresToMillimetres(metres.y())) + ", " +
-         Number(io::MetresToMillimetres(metres.z())) + ") mm";
-}
-
-std::string Pose(const PoseReport& pose) {
-  std::string text = "at " + MillimetreVector(pose.p_W);
-  const Eigen::AngleAxisd rotation(pose.R_W);
-  if (std::abs(rotation.angle()) < 1e-12) return text + ", not rotated";
-  const math::Vector3 axis = WithoutRoundingNoise(math::Vector3(rotation.axis()));
-  return text + ", rotated " + Degrees(rotation.angle()) + " about (" + Number(axis.x()) + ", " +
-         Number(axis.y()) + ", " + Number(axis.z()) + ")";
-}
-
-/// A DOF or joint value with its unit: degrees for revolute, mm for prismatic.
-std::string Value(double value, bool prismatic) {
-  return prismatic ? Millimetres(value) : Degrees(value);
-}
+std::string PoseText(const PoseReport& pose) { return Pose(pose.p_W, pose.R_W); }
 
 std::string Range(double min_value, double max_value, bool prismatic) {
   return "[" + Value(min_value, prismatic) + ", " + Value(max_value, prismatic) + "]";
@@ -80,10 +39,6 @@ const char* KindName(io::GraspItFileKind kind) {
       return "world file";
   }
   return "?";
-}
-
-std::string Count(std::size_t n, const char* singular, const char* plural) {
-  return std::to_string(n) + " " + (n == 1 ? singular : plural);
 }
 
 void WriteRobot(const RobotReport& robot, int index, std::ostream& out) {
@@ -117,7 +72,7 @@ void WriteRobot(const RobotReport& robot, int index, std::ostream& out) {
   for (const LinkReport& link : robot.links)
     out << "    " << link.name << ": " << link.material << ", " << Grams(link.mass) << ", "
         << Count(static_cast<std::size_t>(link.triangles), "triangle", "triangles") << "\n"
-        << "      " << Pose(link.pose) << ", centre of mass " << MillimetreVector(link.p_WBcm)
+        << "      " << PoseText(link.pose) << ", centre of mass " << MillimetreVector(link.p_WBcm)
         << "\n";
 }
 
@@ -127,7 +82,7 @@ void WriteBody(const BodyReport& body, int index, std::ostream& out) {
       << "  material " << body.material << ", mass " << Grams(body.mass) << ", "
       << Count(static_cast<std::size_t>(body.triangles), "triangle", "triangles") << ", max radius "
       << Millimetres(body.max_radius) << "\n"
-      << "  pose " << Pose(body.pose) << "\n"
+      << "  pose " << PoseText(body.pose) << "\n"
       << "  centre of mass " << MillimetreVector(body.p_WBcm) << "\n"
       << "  inertia about the centre of mass, body axes (kg m^2):";
   const math::Matrix3 inertia = WithoutRoundingNoise(body.I_Bcm_B);
