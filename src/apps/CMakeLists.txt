@@ -4,7 +4,13 @@ add_executable(graspsim-cli
   graspsim_cli.cc
   info_command.cc
   export_command.cc
+  grasp_command.cc
+  grasp_output.cc
+  grasp_setup.cc
+  trial_json.cc
+  trial_report.cc
   info_report.cc
+  input_files.cc
   json_output.cc
   text_output.cc
   text_units.cc

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "export_command.h"
+#include "grasp_command.h"
 #include "graspsim/common/error.h"
 #include "graspsim/io/mesh_reader.h"
 #include "graspsim/io_inventor/inventor_reader.h"
@@ -36,6 +37,8 @@ int main(int argc, char** argv) {
   CLI::App* info = graspsim::cli::AddInfoCommand(app, &info_options);
   graspsim::cli::ExportCommandOptions export_options;
   CLI::App* export_command = graspsim::cli::AddExportCommand(app, &export_options);
+  graspsim::cli::GraspCommandOptions grasp_options;
+  CLI::App* grasp = graspsim::cli::AddGraspCommand(app, &grasp_options);
 
   try {
     app.parse(argc, argv);
@@ -49,12 +52,15 @@ int main(int argc, char** argv) {
     graspsim::io_inventor::RegisterInventorReaders(graspsim::io::MeshReaderRegistry::Global());
     if (info->parsed()) graspsim::cli::RunInfoCommand(info_options, std::cout);
     if (export_command->parsed()) graspsim::cli::RunExportCommand(export_options);
+    if (grasp->parsed()) graspsim::cli::RunGraspCommand(grasp_options, std::cout);
     return 0;
   } catch (const graspsim::InputError& error) {
     return ReportError(error.what());
   } catch (const std::exception& error) {
     // Not expected from the loaders, and such messages rarely name the file: add it.
-    const std::string& file = info->parsed() ? info_options.file : export_options.file;
+    const std::string& file = info->parsed()             ? info_options.file
+                              : export_command->parsed() ? export_options.file
+                                                         : grasp_options.file;
     return ReportError(file.empty() ? error.what() : file + ": " + error.what());
   }
 }

@@ -4,6 +4,7 @@
 #include <system_error>
 
 #include "graspsim/common/error.h"
+#include "input_files.h"
 
 namespace graspsim::cli {
 namespace {
@@ -136,15 +137,7 @@ InfoReport MakeBodyReport(const multibody::BodyModel& body) {
 }
 
 InfoReport MakeInfoReport(const std::filesystem::path& file, const io::LoadOptions& options) {
-  // Say plainly what is wrong with the path before any loader tries to parse it.
-  const InputLocation where{file.string(), 0, ""};
-  std::error_code error;
-  const auto status = std::filesystem::status(file, error);
-  if (status.type() == std::filesystem::file_type::not_found)
-    throw InputError(where, "no such file");
-  if (error) throw InputError(where, "cannot open: " + error.message());
-  if (std::filesystem::is_directory(status))
-    throw InputError(where, "is a folder, not a GraspIt! file");
+  CheckInputFile(file, "a GraspIt! file");
 
   InfoReport report;
   switch (io::DetectFileKind(file)) {

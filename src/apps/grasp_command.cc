@@ -1,0 +1,60 @@
+#include "grasp_command.h"
+
+#include "grasp_output.h"
+#include "grasp_setup.h"
+#include "json_values.h"
+#include "trial_report.h"
+
+namespace graspsim::cli {
+
+CLI::App* AddGraspCommand(CLI::App& app, GraspCommandOptions* options) {
+  CLI::App* command = app.add_subcommand(
+      "grasp", "Approach and auto-grasp with a world's hand, then print the contacts it made");
+  command->add_option("WORLD", options->file, "World file (or a robot or body file)")->required();
+  command->add_option("--hand", options->hand,
+                      "Grasp with the robot of this name (default: the first hand)");
+  command->add_option("--approach", options->approach_mm,
+                      "First move the hand up to MM millimetres along its approach direction, "
+                      "stopping at the first contact (default: 0, no approach)");
+  command->add_option("--material", options->material,
+                      "Set the material of every body of the hand (palm and links)");
+  command->add_option("--contact-threshold", options->contact_threshold_mm,
+                      "Bodies closer than MM millimetres touch (default: the world's, 0.1)");
+  command->add_flag("--json", options->json,
+                    "Print one JSON object in SI units (m, rad) instead of a summary");
+  command->add_option("--models-root", options->models_root, "Folder holding models/")
+      ->check(CLI::ExistingDirectory);
+  return command;
+}
+
+void RunGraspCommand(const GraspCommandOptions& options, std::ostream& out) {
+  motion::GraspTrialOptions trial_options;
+  trial_options.approach_distance = ApproachDistanceMetres(options.approach_mm, "--approach");
+  if (options.contact_threshold_mm)
+    CheckContactThreshold(*options.contact_threshold_mm, "--contact-threshold");
+
+  GraspWorldOptions world_options;
+  world_options.file = options.file;
+  world_options.models_root = options.models_root;
+  world_options.hand_name = options.hand;
+  world_options.contact_threshold_mm = options.contact_threshold_mm;
+  world_options.palm_material = options.material;
+  world_options.link_material = options.material;
+  world_options.palm_material_option = world_options.link_material_option = "--material";
+  const GraspSetup setup = LoadGraspSetup(world_options);
+
+  // The hand starts where the world file puts it, with the file's DOF values.
+  const auto& initial = setup.scene.initial_state();
+  motion::HandPose start;
+  start.X_WPalm = initial.X_WRobot[setup.hand];
+  start.dofs = initial.robots[setup.hand].dof_values;
+  auto state = motion::MakeSceneState(setup.scene, initial);
+  const motion::GraspTrialResult result =
+      motion::RunGraspTrial(setup.scene, setup.hand, setup.object, start, trial_options, &state);
+
+  GraspRun run{options.file, setup, trial_options, start,
+               MakeTrialReport(setup.scene, setup.hand, trial_options, result)};
+  out << (options.json ? DumpDocument(GraspJson(run)) : GraspText(run)) << std::flush;
+}
+
+}  // namespace graspsim::cli

@@ -1,0 +1,25 @@
+// `graspsim-cli grasp`: its JSON object (SI units, world frame) and its text summary (mm,
+// degrees). Both are built in memory from one TrialReport.
+#pragma once
+
+#include <string>
+
+#include "grasp_setup.h"
+#include "json_values.h"
+#include "trial_report.h"
+
+namespace graspsim::cli {
+
+/// Everything the outputs of one `grasp` run need.
+struct GraspRun {
+  const std::string& file;
+  const GraspSetup& setup;
+  const motion::GraspTrialOptions& options;
+  const motion::HandPose& start;
+  TrialReport report;
+};
+
+Json GraspJson(const GraspRun& run);
+std::string GraspText(const GraspRun& run);
+
+}  // namespace graspsim::cli
