@@ -4,6 +4,10 @@ add_executable(graspsim-cli
   graspsim_cli.cc
   info_command.cc
   export_command.cc
+  batch_command.cc
+  batch_output.cc
+  batch_progress.cc
+  poses_file.cc
   grasp_command.cc
   grasp_output.cc
   grasp_setup.cc

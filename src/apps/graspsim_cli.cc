@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "batch_command.h"
 #include "export_command.h"
 #include "grasp_command.h"
 #include "graspsim/common/error.h"
@@ -39,6 +40,8 @@ int main(int argc, char** argv) {
   CLI::App* export_command = graspsim::cli::AddExportCommand(app, &export_options);
   graspsim::cli::GraspCommandOptions grasp_options;
   CLI::App* grasp = graspsim::cli::AddGraspCommand(app, &grasp_options);
+  graspsim::cli::BatchCommandOptions batch_options;
+  CLI::App* batch = graspsim::cli::AddBatchCommand(app, &batch_options);
 
   try {
     app.parse(argc, argv);
@@ -53,6 +56,7 @@ int main(int argc, char** argv) {
     if (info->parsed()) graspsim::cli::RunInfoCommand(info_options, std::cout);
     if (export_command->parsed()) graspsim::cli::RunExportCommand(export_options);
     if (grasp->parsed()) graspsim::cli::RunGraspCommand(grasp_options, std::cout);
+    if (batch->parsed()) graspsim::cli::RunBatchCommand(batch_options, std::cout);
     return 0;
   } catch (const graspsim::InputError& error) {
     return ReportError(error.what());
@@ -60,7 +64,8 @@ int main(int argc, char** argv) {
     // Not expected from the loaders, and such messages rarely name the file: add it.
     const std::string& file = info->parsed()             ? info_options.file
                               : export_command->parsed() ? export_options.file
-                                                         : grasp_options.file;
+                              : grasp->parsed()          ? grasp_options.file
+                                                         : batch_options.file;
     return ReportError(file.empty() ? error.what() : file + ": " + error.what());
   }
 }
