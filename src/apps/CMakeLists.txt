@@ -4,9 +4,21 @@ add_executable(graspsim-cli
   graspsim_cli.cc
   info_command.cc
   export_command.cc
+  batch_command.cc
+  batch_output.cc
+  batch_progress.cc
+  poses_file.cc
+  grasp_command.cc
+  grasp_output.cc
+  grasp_setup.cc
+  trial_json.cc
+  trial_report.cc
   info_report.cc
+  input_files.cc
   json_output.cc
-  text_output.cc)
+  text_output.cc
+  text_units.cc
+  json_values.cc)
 target_link_libraries(graspsim-cli PRIVATE graspsim::core graspsim::io_inventor CLI11::CLI11
   nlohmann_json::nlohmann_json)
 target_compile_definitions(graspsim-cli PRIVATE GRASPSIM_VERSION="${PROJECT_VERSION}")
