@@ -24,8 +24,8 @@ class AdvanceTraversal {
  public:
   AdvanceTraversal(const CollisionGeometry& a, const PointSpeedBound& speed_a,
                    const CollisionGeometry& b, const PointSpeedBound& speed_b,
-                   const math::RigidTransform& X_WA, const math::RigidTransform& X_WB,
-                   double floor, double relative_error)
+                   const math::RigidTransform& X_WA, const math::RigidTransform& X_WB, double floor,
+                   double relative_error)
       : a_(*a.bvh()),
         b_(*b.bvh()),
         speed_a_(speed_a),
@@ -67,8 +67,7 @@ class AdvanceTraversal {
                                 &growth_b);
       const double rate = rate_a + rate_b, growth = growth_a + growth_b;
       // Smallest s with rate·s + growth·s²/2 = gap.
-      const double directional =
-          2 * gap / (rate + std::sqrt(rate * rate + 2 * growth * gap));
+      const double directional = 2 * gap / (rate + std::sqrt(rate * rate + 2 * growth * gap));
       step = std::max(step, directional);
     }
     return step;
@@ -157,8 +156,8 @@ void PointSpeedBound::SpeedOfBallAlong(const math::Vector3& c_B, double radius,
   double rate = 0, grow = 0;
   if (linear > 0) {
     if (linear_direction.squaredNorm() > 0) {
-      const double along = linear_fixed_in_world ? linear_direction.dot(R_WB * n_B)
-                                                 : linear_direction.dot(n_B);
+      const double along =
+          linear_fixed_in_world ? linear_direction.dot(R_WB * n_B) : linear_direction.dot(n_B);
       rate += linear * std::abs(along);
       if (!linear_fixed_in_world) grow += linear * angular_speed;
     } else {

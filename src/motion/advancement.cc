@@ -1,19 +1,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <chrono>
-#include <cstdio>
-#include <cstdlib>
 
 #include "motion/internal_advancement.h"
 
 namespace graspsim::motion::internal {
 namespace {
-struct DebugStats { long adv = 0, exact = 0, steps = 0; double t_adv = 0, t_exact = 0;
-  ~DebugStats() { if (std::getenv("GS_STATS")) std::fprintf(stderr, "advance queries %ld (%.1f us each), exact %ld (%.1f us each), steps %ld\n", adv, adv ? t_adv/adv*1e6 : 0, exact, exact ? t_exact/exact*1e6 : 0, steps); } };
-DebugStats g_debug;
-double Now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // Whether `now` lets some point move faster than `before` did (then old certificates lapse).
@@ -52,9 +44,8 @@ Advancer::Advancer(const Scene& scene, SceneState* state, std::vector<std::pair<
 double Advancer::ExactDistance(Pair* p) {
   const auto& model = scene_.collision();
   const auto& X = state_->X_WBody;
-  const auto bound = collision::CalcDistanceBound(model.geometry(p->a), X[p->a],
-                                                  model.geometry(p->b), X[p->b], 0.0,
-                                                  p->hint_a, p->hint_b);
+  const auto bound = collision::CalcDistanceBound(
+      model.geometry(p->a), X[p->a], model.geometry(p->b), X[p->b], 0.0, p->hint_a, p->hint_b);
   ++queries_;
   p->hint_a = bound.triangle_a;
   p->hint_b = bound.triangle_b;
@@ -76,8 +67,8 @@ void Advancer::CertifyByRoots(Pair* p, double s) {
   const auto &va = speeds_[p->a], &vb = speeds_[p->b];
   const double speed = va.SpeedOfBall(math::Vector3::Zero(), scene_.mesh_radius(p->a)) +
                        vb.SpeedOfBall(math::Vector3::Zero(), scene_.mesh_radius(p->b));
-  const double d =
-      collision::CalcRootDistanceBound(model.geometry(p->a), X[p->a], model.geometry(p->b), X[p->b]);
+  const double d = collision::CalcRootDistanceBound(model.geometry(p->a), X[p->a],
+                                                    model.geometry(p->b), X[p->b]);
   p->certified_until = speed > 0 ? s + std::max(0.0, d - p->floor) / speed : kInfinity;
   p->refined = false;
 }
@@ -89,12 +80,9 @@ void Advancer::Query(Pair* p, double s) {
   const double relative_error = p->refined && p->distance > 20 * threshold_
                                     ? 4 * options_.relative_error
                                     : options_.relative_error;
-  const double t0 = Now();
-  const auto bound = collision::CalcAdvanceBound(
-      model.geometry(p->a), X[p->a], speeds_[p->a], model.geometry(p->b), X[p->b], speeds_[p->b],
-      p->floor, relative_error, p->hint_a, p->hint_b);
-  g_debug.adv++; g_debug.t_adv += Now() - t0;
-  if (std::getenv("GS_TRACE")) std::fprintf(stderr, "adv %d-%d s=%.5f step=%.5f d=%.4fmm floor=%.4f\n", p->a, p->b, s, bound.step, bound.distance*1e3, p->floor*1e3);
+  const auto bound = collision::CalcAdvanceBound(model.geometry(p->a), X[p->a], speeds_[p->a],
+                                                 model.geometry(p->b), X[p->b], speeds_[p->b],
+                                                 p->floor, relative_error, p->hint_a, p->hint_b);
   ++queries_;
   p->hint_a = bound.triangle_a;
   p->hint_b = bound.triangle_b;
@@ -143,7 +131,7 @@ Advancer::Outcome Advancer::Advance(double s, double s_end,
     Pair& p = pairs_[limiting];
     if (!p.refined || p.s_query != s) {
       Query(&p, s);
-      if (p.distance <= 0) return {s, true, false, limiting};  // unsound bounds; stop safely
+      if (p.distance <= 0) return {s, true, false, limiting};         // unsound bounds; stop safely
       if (p.certified_until <= s) return {s, true, false, limiting};  // edging closer
       if (p.distance <= threshold_) {
         bool contact;
@@ -163,13 +151,6 @@ Advancer::Outcome Advancer::Advance(double s, double s_end,
     if (++steps_ > options_.max_steps) return {s, false, true, -1};
     const double next = std::min(p.certified_until, s_end);
     set_pose(next);
-    if (std::getenv("GS_CHECK")) {
-      const auto& model = scene_.collision();
-      const auto& X = state_->X_WBody;
-      for (const auto& q : pairs_)
-        if (collision::CalcCollision(model.geometry(q.a), X[q.a], model.geometry(q.b), X[q.b]))
-          std::fprintf(stderr, "COLLISION %d-%d after step %g->%g limited by %d-%d; its cert %g refined %d sq %g floor %g ref %g dist %g touching %d\n", q.a, q.b, s, next, p.a, p.b, q.certified_until, q.refined, q.s_query, q.floor, q.reference, q.distance, q.touching);
-    }
     s = next;
     if (s >= s_end) return {s_end, false, false, -1};
   }
@@ -194,7 +175,8 @@ bool Advancer::AnyColliding() {
   return false;
 }
 
-std::vector<std::pair<int, int>> PairsWithMoving(const Scene& scene, const std::vector<bool>& moving,
+std::vector<std::pair<int, int>> PairsWithMoving(const Scene& scene,
+                                                 const std::vector<bool>& moving,
                                                  bool rigid_group) {
   std::vector<std::pair<int, int>> pairs;
   for (const auto& [a, b] : scene.collision().candidate_pairs()) {
@@ -214,11 +196,10 @@ void RefreshContacts(const Scene& scene, SceneState* state, Advancer* advancer, 
     watched[a * n + b] = watched[b * n + a] = true;
   }
   auto& contacts = state->contacts;
-  contacts.erase(std::remove_if(contacts.begin(), contacts.end(),
-                                [&](const collision::Contact& c) {
-                                  return watched[c.body * n + c.other];
-                                }),
-                 contacts.end());
+  contacts.erase(
+      std::remove_if(contacts.begin(), contacts.end(),
+                     [&](const collision::Contact& c) { return watched[c.body * n + c.other]; }),
+      contacts.end());
   for (int i : advancer->TouchingPairs(s)) {
     const auto [a, b] = advancer->pair(i);
     for (auto& contact :

@@ -21,7 +21,6 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr int kStoppedUp = 1, kStoppedDown = 2;
 int StopBit(double rate) { return rate > 0 ? kStoppedUp : kStoppedDown; }
 
-
 class DofMotion {
  public:
   DofMotion(const Scene& scene, SceneState* state, int robot, const MotionOptions& options)
@@ -58,7 +57,7 @@ class DofMotion {
   std::vector<std::vector<int>> stopped_;                // [chain][joint] bits
   std::vector<std::vector<double>> q_rate_;              // [chain][joint]
   std::vector<std::vector<Vector3>> axis_W_, origin_W_;  // frame before each joint
-  std::vector<bool> body_moving_;  // per collision body
+  std::vector<bool> body_moving_;                        // per collision body
   std::vector<int> body_chain_, body_link_;              // link bodies of this robot
   std::vector<bool> carried_by_end_;  // bodies of robots mounted on a chain end (body_chain_ = it)
   std::vector<bool> moving_candidate_;

@@ -48,7 +48,7 @@ class Advancer {
     double certified_until = 0;  // s up to which the pair cannot come within `floor`
     bool refined = false;        // certified by a full query at s_query (else by root boxes)
     double s_query = -1;
-    double distance = 0;  // of the closest triangle pair met at s_query (≥ the true distance)
+    double distance = 0;    // of the closest triangle pair met at s_query (≥ the true distance)
     bool touching = false;  // within the threshold when last looked at
     double floor = 0;       // distance the pair may shrink to
     // True distance when it was touching and started to move: it may only move apart or slide,
@@ -73,8 +73,8 @@ class Advancer {
 
 /// Candidate pairs of the scene with at least one body in `moving`; with `rigid_group`, pairs
 /// whose bodies both move are left out (they move together).
-std::vector<std::pair<int, int>> PairsWithMoving(const Scene& scene, const std::vector<bool>& moving,
-                                                 bool rigid_group);
+std::vector<std::pair<int, int>> PairsWithMoving(const Scene& scene,
+                                                 const std::vector<bool>& moving, bool rigid_group);
 
 /// Replaces the state's contacts of the advancer's pairs by those touching now.
 void RefreshContacts(const Scene& scene, SceneState* state, Advancer* advancer, double s,

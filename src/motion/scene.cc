@@ -17,7 +17,8 @@ double MaxNorm(const geometry::TriangleMesh& mesh) {
 // Largest |d| a joint's DH translation along z can take.
 double MaxAbsD(const multibody::JointModel& joint) {
   if (joint.type == multibody::JointType::kRevolute) return std::abs(joint.d);
-  return std::max(std::abs(joint.min_value + joint.offset), std::abs(joint.max_value + joint.offset));
+  return std::max(std::abs(joint.min_value + joint.offset),
+                  std::abs(joint.max_value + joint.offset));
 }
 
 // θ turns about the last joint's axis and so changes no distance to it: that joint's term is

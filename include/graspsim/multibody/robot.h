@@ -87,8 +87,8 @@ struct RobotModel {
   std::string cyber_glove_file;
   std::string source_file;  ///< absolute path of the robot file
 
-  /// GraspIt!'s `Robot` class cannot grasp; Hand and its subclasses can.
-  bool is_hand() const { return class_name != "Robot"; }
+  /// GraspIt!'s `Robot` class and its arm `Puma560` cannot grasp; Hand and its subclasses can.
+  bool is_hand() const { return class_name != "Robot" && class_name != "Puma560"; }
   int joint_count() const;
   int link_count() const;  ///< chain links, palm excluded
   /// Approach frame in the palm frame: z = direction, x = palm X unless |z·X| > 0.9 then Y.

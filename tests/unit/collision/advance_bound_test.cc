@@ -63,8 +63,8 @@ void CheckCertificates(const geometry::TriangleMesh& moving, const geometry::Tri
     X_start.translation() += s0 * 0.1 * v;
     if (CalcDistanceBound(model.geometry(0), X_start, model.geometry(1), X_WB, 0).upper <= floor)
       continue;
-    const auto bound = CalcAdvanceBound(model.geometry(0), X_start, speed, model.geometry(1),
-                                        X_WB, PointSpeedBound{}, floor, 0.25);
+    const auto bound = CalcAdvanceBound(model.geometry(0), X_start, speed, model.geometry(1), X_WB,
+                                        PointSpeedBound{}, floor, 0.25);
     ASSERT_FALSE(bound.colliding);
     ASSERT_GE(bound.step, 0);
     const double step = std::min(bound.step, 10.0);
@@ -72,8 +72,8 @@ void CheckCertificates(const geometry::TriangleMesh& moving, const geometry::Tri
     for (int k = 1; k <= 200; ++k) {
       const double s = step * k / 200;
       math::RigidTransform X = X_start;
-      X.linear() = Eigen::AngleAxisd(s * w.norm(), w.normalized()).toRotationMatrix() *
-                   X_start.linear();
+      X.linear() =
+          Eigen::AngleAxisd(s * w.norm(), w.normalized()).toRotationMatrix() * X_start.linear();
       X.translation() = X_start.translation() + s * 0.1 * v;
       const auto d = CalcDistanceBound(model.geometry(0), X, model.geometry(1), X_WB, 0);
       ASSERT_GE(d.upper, floor * (1 - 1e-9))

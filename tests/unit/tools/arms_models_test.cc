@@ -76,6 +76,7 @@ TEST(ArmsModels, GeneratedFilesAreCommitted) {
 TEST(ArmsModels, Puma560HasTheKinematicsOfTheReference) {
   const RobotModel puma = LoadRobot("Puma560");
   EXPECT_EQ(puma.class_name, "Puma560");
+  EXPECT_FALSE(puma.is_hand());  // an arm: GraspIt!'s Puma560 derives from Robot, not Hand
   ASSERT_EQ(puma.dofs.size(), 6u);
   ASSERT_EQ(puma.chains.size(), 1u);
   ASSERT_EQ(puma.joint_count(), 6);
