@@ -61,11 +61,10 @@ class ProximityTraversal {
 
 bool CalcCollision(const CollisionGeometry& a, const math::RigidTransform& X_WA,
                    const CollisionGeometry& b, const math::RigidTransform& X_WB) {
-  const fcl::CollisionObjectd object_a(a.bvh(), ToFcl(X_WA)), object_b(b.bvh(), ToFcl(X_WB));
-  const fcl::CollisionRequestd request;  // one contact is enough to know
-  fcl::CollisionResultd result;
-  fcl::collide(&object_a, &object_b, request, result);
-  return result.isCollision();
+  // Touching counts: a triangle pair at distance 0 (FCL's triangle distance is 0 for
+  // intersecting triangles). Our early-exit search avoids fcl::CollisionObject, whose
+  // constructor walks every vertex to build an AABB.
+  return AreWithin(a, X_WA, b, X_WB, 0.0);
 }
 
 DistanceResult CalcDistance(const CollisionGeometry& a, const math::RigidTransform& X_WA,

@@ -78,7 +78,7 @@ void Advancer::Query(Pair* p, double s) {
   const auto& X = state_->X_WBody;
   // Far pairs need only a rough certificate: their steps are long anyway.
   const double relative_error = p->refined && p->distance > 20 * threshold_
-                                    ? 4 * options_.relative_error
+                                    ? 2 * options_.relative_error
                                     : options_.relative_error;
   const auto bound = collision::CalcAdvanceBound(model.geometry(p->a), X[p->a], speeds_[p->a],
                                                  model.geometry(p->b), X[p->b], speeds_[p->b],
@@ -98,9 +98,10 @@ void Advancer::SetSpeeds(double s, std::vector<collision::PointSpeedBound> speed
   speeds_ = std::move(speeds);
   for (auto& p : pairs_) {
     const bool now_moving = speeds_[p.a].moves() || speeds_[p.b].moves();
-    p.reference = std::numeric_limits<double>::infinity();
-    p.floor = threshold_ / 4;
-    if (p.touching && now_moving) {
+    if (!p.touching) {
+      p.reference = kInfinity;
+      p.floor = threshold_ / 4;
+    } else if (now_moving && std::isinf(p.reference)) {
       // Touching as it starts to move: it may approach only to half its distance, and only
       // coming closer than it is now counts as a new contact.
       p.reference = ExactDistance(&p);
@@ -128,31 +129,29 @@ Advancer::Outcome Advancer::Advance(double s, double s_end,
       if (s != s_end) set_pose(s_end);
       return {s_end, false, false, -1};
     }
-    Pair& p = pairs_[limiting];
-    if (!p.refined || p.s_query != s) {
-      Query(&p, s);
-      if (p.distance <= 0) return {s, true, false, limiting};         // unsound bounds; stop safely
-      if (p.certified_until <= s) return {s, true, false, limiting};  // edging closer
-      if (p.distance <= threshold_) {
-        bool contact;
-        if (std::isfinite(p.reference)) {
-          const double d = ExactDistance(&p);
-          contact = d <= threshold_ / 2 && d < p.reference - 1e-2 * threshold_;
-        } else {
-          contact = p.distance <= threshold_ / 2 || Within(p, threshold_ / 2);
-        }
-        if (contact) return {s, true, false, limiting};
-      } else if (p.touching) {
-        p.touching = false;  // apart again: a new touch is a contact
-        p.reference = kInfinity;
-      }
+    if (until > s) {  // every pair is safe up to there: go, and re-query the one that lapses
+      if (++steps_ > options_.max_steps) return {s, false, true, -1};
+      set_pose(until);
+      s = until;
       continue;
     }
-    if (++steps_ > options_.max_steps) return {s, false, true, -1};
-    const double next = std::min(p.certified_until, s_end);
-    set_pose(next);
-    s = next;
-    if (s >= s_end) return {s_end, false, false, -1};
+    Pair& p = pairs_[limiting];
+    Query(&p, s);
+    if (p.distance <= 0) return {s, true, false, limiting};  // unsound bounds; stop safely
+    if (p.distance <= threshold_) {
+      bool contact;
+      if (std::isfinite(p.reference)) {
+        const double d = ExactDistance(&p);
+        contact = d <= threshold_ / 2 && d < p.reference - 1e-2 * threshold_;
+      } else {
+        contact = p.distance <= threshold_ / 2 || Within(p, threshold_ / 2);
+      }
+      if (contact) return {s, true, false, limiting};
+    } else if (p.touching) {
+      p.touching = false;  // apart again: a new touch is a contact
+      p.reference = kInfinity;
+    }
+    if (p.certified_until <= s) return {s, true, false, limiting};  // edging closer
   }
 }
 
