@@ -9,16 +9,14 @@
 #include <cmath>
 #include <limits>
 
-#include <fcl/narrowphase/detail/primitive_shape_algorithm/triangle_distance.h>
-
-#include "collision/internal_collision_geometry.h"
+#include "collision/internal_bvh_traversal.h"
 
 namespace graspsim::collision {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-fcl::Transform3d ToFcl(const math::RigidTransform& X) { return fcl::Transform3d(X.matrix()); }
+using internal::ToFcl;
 
 class AdvanceTraversal {
  public:
@@ -82,12 +80,8 @@ class AdvanceTraversal {
   }
 
   void TestTriangles(int ta, int tb, int node_a, int node_b) {
-    const auto& ia = a_.tri_indices[ta];
-    const auto& ib = b_.tri_indices[tb];
     fcl::Vector3d p, q;
-    const double d = fcl::detail::TriangleDistance<double>::triDistance(
-        a_.vertices[ia[0]], a_.vertices[ia[1]], a_.vertices[ia[2]], b_.vertices[ib[0]],
-        b_.vertices[ib[1]], b_.vertices[ib[2]], X_AB_, p, q);
+    const double d = internal::TriangleDistance(a_, ta, b_, tb, X_AB_, &p, &q);
     if (d <= 0) colliding_ = true;
     if (d < best_distance_) {
       best_distance_ = d;
@@ -105,23 +99,15 @@ class AdvanceTraversal {
       TestTriangles(na.primitiveId(), nb.primitiveId(), node_a, node_b);
       return;
     }
-    const bool split_a = nb.isLeaf() || (!na.isLeaf() && na.bv.size() > nb.bv.size());
-    int first_a = node_a, first_b = node_b, second_a = node_a, second_b = node_b;
-    if (split_a) {
-      first_a = na.leftChild();
-      second_a = na.rightChild();
-    } else {
-      first_b = nb.leftChild();
-      second_b = nb.rightChild();
-    }
-    double first = Value(first_a, first_b), second = Value(second_a, second_b);
-    if (second < first) {
+    auto [first, second] = internal::SplitNodePair(a_, node_a, b_, node_b);
+    double first_value = Value(first.first, first.second);
+    double second_value = Value(second.first, second.second);
+    if (second_value < first_value) {
       std::swap(first, second);
-      std::swap(first_a, second_a);
-      std::swap(first_b, second_b);
+      std::swap(first_value, second_value);
     }
-    Recurse(first_a, first_b, first);
-    Recurse(second_a, second_b, second);
+    Recurse(first.first, first.second, first_value);
+    Recurse(second.first, second.second, second_value);
   }
 
   const fcl::BVHModel<fcl::OBBRSSd>& a_;

@@ -4,14 +4,12 @@
 #include <algorithm>
 #include <limits>
 
-#include <fcl/narrowphase/detail/primitive_shape_algorithm/triangle_distance.h>
-
-#include "collision/internal_collision_geometry.h"
+#include "collision/internal_bvh_traversal.h"
 
 namespace graspsim::collision {
 namespace {
 
-fcl::Transform3d ToFcl(const math::RigidTransform& X) { return fcl::Transform3d(X.matrix()); }
+using internal::ToFcl;
 
 class BoundTraversal {
  public:
@@ -37,12 +35,8 @@ class BoundTraversal {
   }
 
   void TestTriangles(int ta, int tb) {
-    const auto& ia = a_.tri_indices[ta];
-    const auto& ib = b_.tri_indices[tb];
     fcl::Vector3d p, q;
-    const double d = fcl::detail::TriangleDistance<double>::triDistance(
-        a_.vertices[ia[0]], a_.vertices[ia[1]], a_.vertices[ia[2]], b_.vertices[ib[0]],
-        b_.vertices[ib[1]], b_.vertices[ib[2]], X_AB_, p, q);
+    const double d = internal::TriangleDistance(a_, ta, b_, tb, X_AB_, &p, &q);
     if (d <= 0) colliding_ = true;
     if (d < best_) {
       best_ = d;
@@ -59,23 +53,15 @@ class BoundTraversal {
       TestTriangles(na.primitiveId(), nb.primitiveId());
       return;
     }
-    const bool split_a = nb.isLeaf() || (!na.isLeaf() && na.bv.size() > nb.bv.size());
-    int first_a = node_a, first_b = node_b, second_a = node_a, second_b = node_b;
-    if (split_a) {
-      first_a = na.leftChild();
-      second_a = na.rightChild();
-    } else {
-      first_b = nb.leftChild();
-      second_b = nb.rightChild();
-    }
-    double first = BvDistance(first_a, first_b), second = BvDistance(second_a, second_b);
-    if (second < first) {
+    auto [first, second] = internal::SplitNodePair(a_, node_a, b_, node_b);
+    double first_value = BvDistance(first.first, first.second);
+    double second_value = BvDistance(second.first, second.second);
+    if (second_value < first_value) {
       std::swap(first, second);
-      std::swap(first_a, second_a);
-      std::swap(first_b, second_b);
+      std::swap(first_value, second_value);
     }
-    Recurse(first_a, first_b, first);
-    Recurse(second_a, second_b, second);
+    Recurse(first.first, first.second, first_value);
+    Recurse(second.first, second.second, second_value);
   }
 
   const fcl::BVHModel<fcl::OBBRSSd>& a_;
@@ -102,16 +88,12 @@ class WithinSearch {
     const auto& nb = b_.getBV(node_b);
     if (fcl::distance(X_AB_.linear(), X_AB_.translation(), na.bv, nb.bv) > distance_) return false;
     if (na.isLeaf() && nb.isLeaf()) {
-      const auto& ia = a_.tri_indices[na.primitiveId()];
-      const auto& ib = b_.tri_indices[nb.primitiveId()];
       fcl::Vector3d p, q;
-      return fcl::detail::TriangleDistance<double>::triDistance(
-                 a_.vertices[ia[0]], a_.vertices[ia[1]], a_.vertices[ia[2]], b_.vertices[ib[0]],
-                 b_.vertices[ib[1]], b_.vertices[ib[2]], X_AB_, p, q) <= distance_;
+      return internal::TriangleDistance(a_, na.primitiveId(), b_, nb.primitiveId(), X_AB_, &p,
+                                        &q) <= distance_;
     }
-    const bool split_a = nb.isLeaf() || (!na.isLeaf() && na.bv.size() > nb.bv.size());
-    if (split_a) return Recurse(na.leftChild(), node_b) || Recurse(na.rightChild(), node_b);
-    return Recurse(node_a, nb.leftChild()) || Recurse(node_a, nb.rightChild());
+    const auto [first, second] = internal::SplitNodePair(a_, node_a, b_, node_b);
+    return Recurse(first.first, first.second) || Recurse(second.first, second.second);
   }
 
   const fcl::BVHModel<fcl::OBBRSSd>& a_;

@@ -1,15 +1,14 @@
 // Collision, distance and proximity queries through FCL 0.7 (stack-notes §3).
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
-#include <fcl/narrowphase/detail/primitive_shape_algorithm/triangle_distance.h>
 #include <fcl/narrowphase/distance.h>
 
-#include "collision/internal_collision_geometry.h"
+#include "collision/internal_bvh_traversal.h"
 
 namespace graspsim::collision {
 namespace {
 
-fcl::Transform3d ToFcl(const math::RigidTransform& X) { return fcl::Transform3d(X.matrix()); }
+using internal::ToFcl;
 
 // Stack-notes §3 variant B: recursion over both hierarchies, pruning bounding-volume pairs
 // farther apart than the threshold, exact triangle distances at the leaves (in A's frame).
@@ -31,23 +30,13 @@ class ProximityTraversal {
     if (fcl::distance(X_AB_.linear(), X_AB_.translation(), na.bv, nb.bv) > threshold_) return;
     if (na.isLeaf() && nb.isLeaf()) {
       const int ta = na.primitiveId(), tb = nb.primitiveId();
-      const auto& ia = a_.tri_indices[ta];
-      const auto& ib = b_.tri_indices[tb];
       fcl::Vector3d p, q;
-      const double d = fcl::detail::TriangleDistance<double>::triDistance(
-          a_.vertices[ia[0]], a_.vertices[ia[1]], a_.vertices[ia[2]], b_.vertices[ib[0]],
-          b_.vertices[ib[1]], b_.vertices[ib[2]], X_AB_, p, q);
+      const double d = internal::TriangleDistance(a_, ta, b_, tb, X_AB_, &p, &q);
       if (d <= threshold_) pairs_->push_back({ta, tb, d, p, q});
       return;
     }
-    const bool split_a = nb.isLeaf() || (!na.isLeaf() && na.bv.size() > nb.bv.size());
-    if (split_a) {
-      Recurse(na.leftChild(), node_b);
-      Recurse(na.rightChild(), node_b);
-    } else {
-      Recurse(node_a, nb.leftChild());
-      Recurse(node_a, nb.rightChild());
-    }
+    for (const auto& [child_a, child_b] : internal::SplitNodePair(a_, node_a, b_, node_b))
+      Recurse(child_a, child_b);
   }
 
   const fcl::BVHModel<fcl::OBBRSSd>& a_;

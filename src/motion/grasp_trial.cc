@@ -8,6 +8,12 @@
 namespace graspsim::motion {
 namespace {
 
+// A stage that could not run its motion at all ends the trial.
+bool Failed(MotionStatus status) {
+  return status == MotionStatus::kRefused || status == MotionStatus::kFailsafe ||
+         status == MotionStatus::kStartsInCollision;
+}
+
 double MillisecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
       .count();
@@ -74,18 +80,14 @@ GraspTrialResult RunGraspTrial(const Scene& scene, int hand, int object, const H
     result.approach_ms = MillisecondsSince(t);
     result.approach = approach.status;
     result.distance_queries += approach.distance_queries;
-    if (approach.status == MotionStatus::kRefused || approach.status == MotionStatus::kFailsafe ||
-        approach.status == MotionStatus::kStartsInCollision)
-      return finish("approach: " + approach.message);
+    if (Failed(approach.status)) return finish("approach: " + approach.message);
   }
   const auto t = std::chrono::steady_clock::now();
   const auto grasp = AutoGrasp(scene, state, hand, 1, options.motion);
   result.autograsp_ms = MillisecondsSince(t);
   result.grasp = grasp.status;
   result.distance_queries += grasp.distance_queries;
-  if (grasp.status == MotionStatus::kRefused || grasp.status == MotionStatus::kFailsafe ||
-      grasp.status == MotionStatus::kStartsInCollision)
-    return finish("auto-grasp: " + grasp.message);
+  if (Failed(grasp.status)) return finish("auto-grasp: " + grasp.message);
   const int object_body = scene.world_body(object);
   for (const auto& contact : state->contacts)
     if (contact.body == object_body && carried[contact.other])

@@ -6,6 +6,7 @@
 
 #include "graspsim/geometry/primitive_meshes.h"
 #include "graspsim/motion/motion.h"
+#include "random_poses.h"
 
 namespace graspsim::motion {
 namespace {
@@ -19,15 +20,7 @@ multibody::WorldBody Body(const std::string& name, geometry::TriangleMesh mesh, 
   return {body, role, ""};
 }
 
-math::RigidTransform RandomPose(std::mt19937_64& random, double half_extent) {
-  std::uniform_real_distribution<double> position(-half_extent, half_extent);
-  std::normal_distribution<double> gauss;
-  math::Quaternion q(gauss(random), gauss(random), gauss(random), gauss(random));
-  math::RigidTransform X = math::RigidTransform::Identity();
-  X.linear() = q.normalized().toRotationMatrix();
-  X.translation() = math::Vector3(position(random), position(random), position(random));
-  return X;
-}
+using graspsim::testing::RandomPose;
 
 TEST(RandomMoves, NeverInterpenetrateAndContactsStayWithinTheThreshold) {
   multibody::World world;

@@ -7,6 +7,7 @@
 
 #include "graspsim/collision/collision_model.h"
 #include "graspsim/geometry/primitive_meshes.h"
+#include "random_poses.h"
 
 namespace graspsim::collision {
 namespace {
@@ -22,15 +23,7 @@ multibody::WorldModel TwoBodies(geometry::TriangleMesh a, geometry::TriangleMesh
   return world;
 }
 
-math::RigidTransform RandomPose(std::mt19937_64& random, double half_extent) {
-  std::uniform_real_distribution<double> position(-half_extent, half_extent);
-  std::normal_distribution<double> gauss;
-  math::Quaternion q(gauss(random), gauss(random), gauss(random), gauss(random));
-  math::RigidTransform X = math::RigidTransform::Identity();
-  X.linear() = q.normalized().toRotationMatrix();
-  X.translation() = math::Vector3(position(random), position(random), position(random));
-  return X;
-}
+using graspsim::testing::RandomPose;
 
 void CheckCertificates(const geometry::TriangleMesh& moving, const geometry::TriangleMesh& fixed,
                        bool use_direction, uint64_t seed, int trials = 400) {
