@@ -99,15 +99,9 @@ class AdvanceTraversal {
       TestTriangles(na.primitiveId(), nb.primitiveId(), node_a, node_b);
       return;
     }
-    auto [first, second] = internal::SplitNodePair(a_, node_a, b_, node_b);
-    double first_value = Value(first.first, first.second);
-    double second_value = Value(second.first, second.second);
-    if (second_value < first_value) {
-      std::swap(first, second);
-      std::swap(first_value, second_value);
-    }
-    Recurse(first.first, first.second, first_value);
-    Recurse(second.first, second.second, second_value);
+    for (const auto& next : internal::SplitNodePairBestFirst(
+             a_, node_a, b_, node_b, [this](int x, int y) { return Value(x, y); }))
+      Recurse(next.a, next.b, next.value);
   }
 
   const fcl::BVHModel<fcl::OBBRSSd>& a_;

@@ -39,4 +39,21 @@ inline std::array<std::pair<int, int>, 2> SplitNodePair(const Bvh& a, int node_a
   return {{{node_a, nb.leftChild()}, {node_a, nb.rightChild()}}};
 }
 
+/// A node pair and the value a best-first traversal orders it by.
+struct ValuedNodePair {
+  int a = 0, b = 0;
+  double value = 0;
+};
+
+/// SplitNodePair, the pair of smaller `value(a, b)` first: best-first traversals visit it first.
+template <class Value>
+std::array<ValuedNodePair, 2> SplitNodePairBestFirst(const Bvh& a, int node_a, const Bvh& b,
+                                                     int node_b, const Value& value) {
+  const auto [first, second] = SplitNodePair(a, node_a, b, node_b);
+  ValuedNodePair x{first.first, first.second, value(first.first, first.second)};
+  ValuedNodePair y{second.first, second.second, value(second.first, second.second)};
+  if (y.value < x.value) std::swap(x, y);
+  return {x, y};
+}
+
 }  // namespace graspsim::collision::internal
