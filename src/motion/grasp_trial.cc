@@ -63,6 +63,17 @@ GraspTrialResult RunGraspTrial(const Scene& scene, int hand, int object, const H
   }
   state->world.X_WRobot[hand] = pose.X_WPalm;
   UpdatePoses(scene, state);
+  if (const auto* mount = scene.world().FindParentConnection(hand)) {
+    // A mounted hand sits where its arm puts it; moving it there needs the arm's inverse
+    // kinematics, which does not exist yet.
+    const auto& X_WPalm = state->poses.robots[hand].X_WPalm;
+    const double turn =
+        (X_WPalm.linear().transpose() * pose.X_WPalm.linear() - math::Matrix3::Identity()).norm();
+    if (turn > 1e-9 || (X_WPalm.translation() - pose.X_WPalm.translation()).norm() > 1e-9)
+      return finish("hand " + model.name + " is mounted on " +
+                    scene.world().robots[mount->parent_robot].model->name +
+                    ": it can only be placed through the arm's inverse kinematics");
+  }
   state->contacts.clear();
   const int n = scene.collision().body_count();
   std::vector<bool> carried(n, false);

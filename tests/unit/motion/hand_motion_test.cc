@@ -162,6 +162,20 @@ TEST_F(SampleBarrett, ClosesOnThePlannerMugWithAtLeastTwoFingers) {
   EXPECT_GE(FingersTouching(scene, state, 0, 0).size(), 2u);
 }
 
+TEST(GraspTrial, RefusesToPlaceAHandMountedOnAnArm) {
+  Scene scene(
+      io::LoadWorldFile(graspsim::testing::SourceDir() / "worlds/barrett_glass_dynamics.xml"));
+  auto state = MakeSceneState(scene, scene.initial_state());
+  HandPose pose;  // the identity: not where the Puma holds the Barrett
+  const auto result = RunGraspTrial(scene, 1, 3, pose, {}, &state);
+  EXPECT_FALSE(result.ok);
+  EXPECT_NE(result.error.find("is mounted on Puma560"), std::string::npos) << result.error;
+  // Where the arm holds it, the trial runs (auto-grasp only: no approach without the arm's IK).
+  pose.X_WPalm = state.poses.robots[1].X_WPalm;
+  pose.dofs = scene.initial_state().robots[1].dof_values;
+  EXPECT_TRUE(RunGraspTrial(scene, 1, 3, pose, {}, &state).ok);
+}
+
 TEST(GraspTrial, ReportsAHandThatStartsInCollision) {
   Scene scene(io::LoadWorldFile(graspsim::testing::SourceDir() / "worlds/barrett_mug.xml"));
   auto state = MakeSceneState(scene, scene.initial_state());
