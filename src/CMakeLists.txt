@@ -23,6 +23,13 @@ graspsim_add_layer(collision
   PUBLIC_DEPS graspsim::multibody
   PRIVATE_DEPS fcl)
 
+find_package(Qhull 8 REQUIRED)
+graspsim_add_layer(grasp
+  SOURCES grasp/contact_wrenches.cc grasp/object_grasp.cc grasp/wrench_space.cc
+          grasp/grasp_quality.cc grasp/convex_hull.cc
+  PUBLIC_DEPS graspsim::collision
+  PRIVATE_DEPS Qhull::qhullcpp)
+
 find_package(Threads REQUIRED)
 graspsim_add_layer(motion
   SOURCES motion/scene.cc motion/advancement.cc motion/body_motion.cc motion/dof_motion.cc
@@ -34,7 +41,7 @@ graspsim_add_layer(motion
 add_library(graspsim_core INTERFACE)
 add_library(graspsim::core ALIAS graspsim_core)
 set_target_properties(graspsim_core PROPERTIES EXPORT_NAME core)
-target_link_libraries(graspsim_core INTERFACE graspsim::io graspsim::motion graspsim::collision graspsim::multibody graspsim::geometry
+target_link_libraries(graspsim_core INTERFACE graspsim::io graspsim::motion graspsim::grasp graspsim::collision graspsim::multibody graspsim::geometry
   graspsim::math graspsim::common)
 install(TARGETS graspsim_core EXPORT GraspSimTargets)
 

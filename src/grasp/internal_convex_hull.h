@@ -1,0 +1,32 @@
+// The one place qhull is called. Each call owns its own qhull instance (qhull_r, reentrant), so
+// calls on different threads need no lock; qhull's messages go to a string, never to stderr.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "graspsim/grasp/wrench_space.h"
+
+namespace graspsim::grasp::internal {
+
+struct ConvexHull6 {
+  std::vector<WrenchSpaceFacet> facets;  ///< empty when qhull could not build a 6-D hull
+  std::vector<std::size_t> vertices;     ///< indices of the input points that are hull vertices
+  std::optional<double> volume;
+  std::string problem;  ///< qhull's first message line when it failed
+};
+
+/// qhull options as GraspIt! used them (Qx: exact pre-merges; C-0.0001: merge facets whose
+/// centrums are within 1e-4, so near-coplanar facets of the many wrench points become one);
+/// the output options Pp and n of GraspIt!'s command line only shape printed output. Q12:
+/// qhull 2019 and later stop with "wide merge ... (dupridge)" on the many nearly coincident
+/// ridges of an L∞ space, a check the qhull GraspIt! was built with did not make; Q12 merges
+/// on as that qhull did. No QJ (HEAD's joggle): flat input must stay flat, so that a grasp that
+/// cannot resist every wrench is reported as such instead of as a thin hull.
+inline constexpr const char* kQhullOptions = "Qx C-0.0001 Q12";
+
+ConvexHull6 CalcConvexHull6(const std::vector<Wrench>& points, bool with_volume,
+                            const char* options = kQhullOptions);
+
+}  // namespace graspsim::grasp::internal

@@ -1,0 +1,131 @@
+// Grasps whose ε follows from geometry worked out here, not from the code under test.
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <Eigen/LU>
+
+#include "graspsim/grasp/grasp_quality.h"
+
+namespace graspsim::grasp {
+namespace {
+
+using math::Vector3;
+
+// qhull merges facets within 1e-4 (C-0.0001), so its hyperplanes can be that far off.
+constexpr double kMergeTolerance = 2e-4;
+
+/// A cube of half-size 1 centred at the origin, two frictionless contacts on each face placed
+/// ±s off the face centre, cyclically: the face at σ e_i holds contacts at σ e_i ± s e_(i+1).
+GraspContacts OffCentreCubeGrasp(double s) {
+  GraspContacts grasp;
+  grasp.max_radius = std::sqrt(3.0);  // the cube's corners
+  for (int i = 0; i < 3; ++i)
+    for (double sigma : {1.0, -1.0})
+      for (double tau : {s, -s}) {
+        GraspContact contact;
+        contact.p_F = sigma * Vector3::Unit(i) + tau * Vector3::Unit((i + 1) % 3);
+        contact.nhat_F = -sigma * Vector3::Unit(i);
+        grasp.contacts.push_back(contact);
+      }
+  return grasp;
+}
+
+TEST(ClosedFormQuality, FrictionlessCubeWithOffCentreContacts) {
+  // Contact (σ, τ) on axis i pushes −σ e_i with torque (σe_i + τe_(i+1)) × (−σe_i) / r
+  // = στ e_(i+2) / r. So the 12 wrenches lie in three orthogonal planes (f_i, t_(i+2)), four in
+  // each at (±1, ±k) with k = s / r: a rectangle R = [−1, 1] × [−k, k] per plane, and the
+  // space is the free sum R ⊕ R ⊕ R. Its facets are dual to the vertices of the product of the
+  // polar diamonds (vertices (±1, 0), (0, ±1/k)): hyperplanes u·w = 1 with u = (u1, u2, u3), each
+  // u_j a diamond vertex, at distance 1/|u|. For k < 1 the nearest takes (0, ±1/k) in every
+  // plane: ε = k/√3. The volume of a free sum of three 2-D bodies is Π(2!·area)/6!.
+  const double s = 0.5;
+  const double k = s / std::sqrt(3.0);
+  const double expected_epsilon = k / std::sqrt(3.0);  // = s/3
+  const double expected_volume = std::pow(2 * 4 * k, 3) / 720;
+  GraspQualityOptions options;
+  options.space.volume = true;
+  const GraspQuality quality = EvaluateGrasp(OffCentreCubeGrasp(s), options);
+  EXPECT_TRUE(quality.force_closure);
+  EXPECT_NEAR(quality.epsilon, expected_epsilon, kMergeTolerance);
+  ASSERT_TRUE(quality.volume);
+  EXPECT_NEAR(*quality.volume, expected_volume, 1e-3 * expected_volume);
+  EXPECT_EQ(quality.points, 12);
+  // The worst direction is pure torque, ±1/√3 on each torque axis.
+  EXPECT_NEAR(quality.worst_wrench.norm(), 1, 1e-9);
+  EXPECT_NEAR(quality.worst_wrench.head<3>().norm(), 0, kMergeTolerance);
+  for (int i = 3; i < 6; ++i)
+    EXPECT_NEAR(std::abs(quality.worst_wrench[i]), 1 / std::sqrt(3.0), kMergeTolerance);
+}
+
+TEST(ClosedFormQuality, CubeContactsAtTheFaceCentresResistNoTorque) {
+  // s = 0: every torque is zero, the wrenches span only the three force dimensions.
+  const GraspQuality quality = EvaluateGrasp(OffCentreCubeGrasp(0));
+  EXPECT_FALSE(quality.force_closure);
+  EXPECT_EQ(quality.epsilon, -1);
+}
+
+/// Three contacts 120° apart on the equator of the unit sphere, normals to the centre.
+GraspContacts ThreeFingerSphereGrasp(double mu) {
+  GraspContacts grasp;
+  for (int j = 0; j < 3; ++j) {
+    const double phi = 2 * M_PI * j / 3;
+    GraspContact contact;
+    contact.p_F = Vector3(std::cos(phi), std::sin(phi), 0);
+    contact.nhat_F = -contact.p_F;
+    contact.mu = mu;
+    grasp.contacts.push_back(contact);
+  }
+  return grasp;
+}
+
+/// The inradius of the hull of `points` (which must hold the origin inside) without qhull: every
+/// supporting hyperplane u·w = 1 through six affinely independent points, at distance 1/|u|.
+double BruteForceInradius(const std::vector<Wrench>& points) {
+  const int n = static_cast<int>(points.size());
+  double nearest = INFINITY;
+  std::vector<int> pick(6);
+  for (int i = 0; i < 6; ++i) pick[i] = i;
+  while (true) {
+    Eigen::Matrix<double, 6, 6> A;
+    for (int r = 0; r < 6; ++r) A.row(r) = points[pick[r]].transpose();
+    Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(A);
+    if (lu.rank() == 6) {
+      const Wrench u = lu.solve(Wrench::Ones());
+      bool supporting = true;
+      for (const auto& p : points) supporting = supporting && u.dot(p) <= 1 + 1e-9;
+      if (supporting) nearest = std::min(nearest, 1 / u.norm());
+    }
+    int i = 5;
+    while (i >= 0 && pick[i] == n - 6 + i) --i;
+    if (i < 0) break;
+    ++pick[i];
+    for (int j = i + 1; j < 6; ++j) pick[j] = pick[j - 1] + 1;
+  }
+  return nearest;
+}
+
+TEST(ClosedFormQuality, SymmetricThreeFingerGraspOfASphere) {
+  // With p_j on the equator and n_j = −p_j, p × n = 0, and an edge n + µ(a e_z + b t_j)
+  // (t_j the equator tangent, a = cos θ or sin θ per the §5.3 frame) has torque
+  // µ(−a t_j + b e_z). In the coordinates (f_z, τ_x, τ_y) contact j spans only the segment
+  // aµ(1, −t_j), |a| ≤ 1: the projection is the octahedron of ±µ(1, −t_j). Its facet through
+  // µ(1, −t1), µ(1, −t2), −µ(1, −t3) is u·w = 1 with u = (1/3, (4/3)t3)/µ, at distance
+  // 3µ/√17 — nearer than the facet f_z = µ. So ε ≤ 3µ/√17 whatever the rest does.
+  for (double mu : {0.3, 0.5, 1.0}) {
+    SCOPED_TRACE(mu);
+    const GraspContacts grasp = ThreeFingerSphereGrasp(mu);
+    GraspQualityOptions options;
+    options.cone_edges = 6;  // θ = 0 is an edge, so |a| = 1 is reached; 18 points
+    const GraspQuality quality = EvaluateGrasp(grasp, options);
+    ASSERT_TRUE(quality.force_closure);
+    EXPECT_LE(quality.epsilon, 3 * mu / std::sqrt(17.0) + kMergeTolerance);
+    std::vector<Wrench> points;
+    for (const auto& contact : CalcGraspWrenches(grasp, options.cone_edges))
+      points.insert(points.end(), contact.begin(), contact.end());
+    EXPECT_NEAR(quality.epsilon, BruteForceInradius(points), kMergeTolerance);
+  }
+}
+
+}  // namespace
+}  // namespace graspsim::grasp

@@ -1,0 +1,106 @@
+// Grasps that cannot resist every wrench: "not force closure" and ε = −1, never a crash, a hang
+// or a qhull message on stderr.
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "graspsim/common/error.h"
+#include "graspsim/grasp/grasp_quality.h"
+#include "random_grasps.h"
+
+namespace graspsim::grasp {
+namespace {
+
+using math::Vector3;
+
+void ExpectNotForceClosureQuietly(const GraspContacts& grasp, WrenchSpaceNorm norm) {
+  GraspQualityOptions options;
+  options.space.norm = norm;
+  options.space.volume = true;
+  ::testing::internal::CaptureStderr();
+  ::testing::internal::CaptureStdout();
+  const GraspQuality quality = EvaluateGrasp(grasp, options);
+  const std::string out = ::testing::internal::GetCapturedStdout();
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_FALSE(quality.force_closure);
+  EXPECT_EQ(quality.epsilon, -1);
+  EXPECT_EQ(err, "");
+  EXPECT_EQ(out, "");
+  ASSERT_TRUE(quality.volume);
+  EXPECT_GE(*quality.volume, 0);
+}
+
+TEST(DegenerateGrasps, NoneToSixFrictionlessContacts) {
+  // Six frictionless wrenches give at most six points (L1) or a 6-D parallelotope corner at the
+  // origin (L∞): the origin is never strictly inside.
+  std::mt19937 random(3);
+  for (int count = 0; count <= 6; ++count) {
+    SCOPED_TRACE(count);
+    const GraspContacts grasp = testing::RandomSphereGrasp(random, count, 0);
+    ExpectNotForceClosureQuietly(grasp, WrenchSpaceNorm::kL1);
+    ExpectNotForceClosureQuietly(grasp, WrenchSpaceNorm::kLinf);
+  }
+}
+
+TEST(DegenerateGrasps, CoplanarFrictionlessContacts) {
+  // Contacts around a circle in z = 0 with in-plane normals: forces in the plane, torques about
+  // z only — a 3-D wrench set.
+  GraspContacts grasp;
+  for (int j = 0; j < 12; ++j) {
+    const double phi = 2 * M_PI * j / 12;
+    GraspContact contact;
+    contact.p_F = Vector3(std::cos(phi), std::sin(phi), 0);
+    contact.nhat_F = -Vector3(std::cos(phi + 0.3), std::sin(phi + 0.3), 0);
+    grasp.contacts.push_back(contact);
+  }
+  ExpectNotForceClosureQuietly(grasp, WrenchSpaceNorm::kL1);
+  ExpectNotForceClosureQuietly(grasp, WrenchSpaceNorm::kLinf);
+}
+
+TEST(DegenerateGrasps, ParallelNormals) {
+  // Every normal +z: frictionless, a 3-D set (f_z, τ_x, τ_y); with friction a full 6-D hull, but
+  // every force has f_z = 1, so the origin is outside.
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> coordinate(-1, 1);
+  for (double mu : {0.0, 0.5}) {
+    SCOPED_TRACE(mu);
+    GraspContacts grasp;
+    for (int j = 0; j < 10; ++j) {
+      GraspContact contact;
+      contact.p_F = Vector3(coordinate(random), coordinate(random), -1);
+      contact.nhat_F = Vector3::UnitZ();
+      contact.mu = mu;
+      grasp.contacts.push_back(contact);
+    }
+    ExpectNotForceClosureQuietly(grasp, WrenchSpaceNorm::kL1);
+  }
+}
+
+TEST(DegenerateGrasps, RepeatedContacts) {
+  // The same frictional contact eight times: eight identical cones, a 3-D set of forces.
+  GraspContacts grasp;
+  GraspContact contact;
+  contact.p_F = Vector3(0, 0, 1);
+  contact.nhat_F = -Vector3::UnitZ();
+  contact.mu = 0.5;
+  grasp.contacts.assign(8, contact);
+  ExpectNotForceClosureQuietly(grasp, WrenchSpaceNorm::kL1);
+}
+
+TEST(DegenerateGrasps, TooLargeALinfSpaceIsRefusedWithTheCount) {
+  std::mt19937 random(11);
+  GraspQualityOptions options;
+  options.space.norm = WrenchSpaceNorm::kLinf;
+  const GraspContacts grasp = testing::RandomSphereGrasp(random, 8, 0.5);  // 9^8 points
+  try {
+    EvaluateGrasp(grasp, options);
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("more than 200000 points"), std::string::npos)
+        << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace graspsim::grasp
