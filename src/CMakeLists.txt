@@ -34,7 +34,7 @@ find_package(Threads REQUIRED)
 graspsim_add_layer(motion
   SOURCES motion/scene.cc motion/advancement.cc motion/body_motion.cc motion/dof_motion.cc
           motion/grasp_trial.cc
-  PUBLIC_DEPS graspsim::collision
+  PUBLIC_DEPS graspsim::grasp
   PRIVATE_DEPS Threads::Threads)
 
 # The headless core: public dependency Eigen only.

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "graspsim/grasp/grasp_quality.h"
 #include "graspsim/motion/motion.h"
 
 namespace graspsim::motion {
@@ -22,9 +23,17 @@ struct HandPose {
   std::optional<std::vector<double>> dofs;  ///< none: the hand open
 };
 
+struct GraspTrialResult;
+/// Grades a finished trial (sets result->quality): the caller chooses how, the trial only calls
+/// it, on the trial's own thread, so a batch evaluates quality in parallel too.
+using TrialQualityHook = std::function<void(const Scene&, GraspTrialResult*)>;
+
 struct GraspTrialOptions {
   double approach_distance = 0;  ///< m; 0: no approach
   MotionOptions motion;
+  /// Called at the end of every trial that succeeded (ok), timed as quality_ms; none: no
+  /// quality. Must be safe to call from several threads at once.
+  TrialQualityHook evaluate_quality;
 };
 
 struct GraspTrialResult {
@@ -38,7 +47,8 @@ struct GraspTrialResult {
   std::vector<double> dof_values;
   std::vector<std::vector<double>> joint_values;                    ///< [chain][joint]
   math::RigidTransform X_WPalm = math::RigidTransform::Identity();  ///< after the approach
-  double approach_ms = 0, autograsp_ms = 0, total_ms = 0;
+  std::optional<grasp::GraspQuality> quality;                       ///< as the quality hook set it
+  double approach_ms = 0, autograsp_ms = 0, quality_ms = 0, total_ms = 0;
   int distance_queries = 0;
 };
 

@@ -1,7 +1,10 @@
 // Auto-grasp, auto-open and approach of real hands: our library's and GraspIt!'s sample Barrett.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <set>
+#include <thread>
 
 #include "graspsim/io/graspit_files.h"
 #include "graspsim/io/mesh_reader.h"
@@ -205,6 +208,41 @@ TEST(GraspBatch, ThreadsGiveTheSameResultsAsOneThread) {
     EXPECT_EQ(one[i].dof_values, two[i].dof_values);
     EXPECT_EQ(one[i].object_contacts.size(), two[i].object_contacts.size());
   }
+}
+
+TEST(GraspBatch, TheQualityHookRunsOnceForEachSuccessfulTrialAndIsTimed) {
+  Scene scene(io::LoadWorldFile(graspsim::testing::SourceDir() / "worlds/barrett_mug.xml"));
+  std::vector<HandPose> poses(4);
+  for (auto& pose : poses) pose.X_WPalm = scene.initial_state().X_WRobot[0];
+  // The last pose is far from the mug: the trial misses it and must not be graded.
+  poses.back().X_WPalm.translation().x() += 1;
+  GraspTrialOptions options;
+  options.approach_distance = 0.25;
+  std::atomic<int> calls{0};
+  options.evaluate_quality = [&calls](const Scene&, GraspTrialResult* result) {
+    ++calls;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    grasp::GraspQuality quality;
+    quality.points = static_cast<int>(result->object_contacts.size());
+    result->quality = quality;
+  };
+  const auto results = RunGraspBatch(scene, 0, 0, poses, options, 2);
+  int ok = 0;
+  for (const auto& result : results) {
+    if (!result.ok) {
+      EXPECT_FALSE(result.quality);
+      EXPECT_EQ(result.quality_ms, 0);
+      continue;
+    }
+    ++ok;
+    ASSERT_TRUE(result.quality);
+    EXPECT_EQ(result.quality->points, static_cast<int>(result.object_contacts.size()));
+    EXPECT_GE(result.quality_ms, 2);
+    EXPECT_GE(result.total_ms, result.quality_ms);
+  }
+  EXPECT_EQ(ok, 3);
+  EXPECT_FALSE(results.back().ok);
+  EXPECT_EQ(calls.load(), ok);
 }
 
 }  // namespace
