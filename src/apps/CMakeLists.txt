@@ -12,6 +12,11 @@ add_executable(graspsim-cli
   grasp_output.cc
   grasp_setup.cc
   trial_json.cc
+  trial_quality.cc
+  quality_command.cc
+  quality_json.cc
+  contacts_file.cc
+  json_input.cc
   trial_report.cc
   info_report.cc
   input_files.cc

@@ -10,6 +10,7 @@
 #include "graspsim/common/error.h"
 #include "json_values.h"
 #include "poses_file.h"
+#include "trial_quality.h"
 
 namespace graspsim::cli {
 namespace {
@@ -70,6 +71,7 @@ void RunBatchCommand(const BatchCommandOptions& options, std::ostream& out) {
   world_options.palm_material = options.hand_material;
   world_options.link_material = options.finger_material;
   const GraspSetup setup = LoadGraspSetup(world_options);
+  trial_options.evaluate_quality = MakeTrialQualityHook(setup.object);
   const auto poses =
       ReadPosesFile(options.poses_file, *setup.scene.world().robots[setup.hand].model);
 

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 
+#include "quality_json.h"
 #include "text_units.h"
 #include "trial_json.h"
+#include "trial_quality.h"
 
 namespace graspsim::cli {
 namespace {
@@ -17,13 +19,20 @@ Json ResultJson(size_t index, const TrialReport& report) {
           {"autograsp", StatusJson(report.autograsp)},
           {"contacts", report.contacts.size()},
           {"contacts_per_link", ContactsPerLinkJson(report)},
-          {"force_closure", nullptr},
-          {"epsilon", nullptr},
-          {"volume", nullptr},
+          {"force_closure", result.quality ? Json(result.quality->force_closure) : Json(nullptr)},
+          {"epsilon", result.quality ? Json(result.quality->epsilon) : Json(nullptr)},
+          {"volume", result.quality && result.quality->volume ? Json(*result.quality->volume)
+                                                              : Json(nullptr)},
           {"dofs", result.dof_values},
           {"joints", JointsJson(result)},
           {"palm_pose", PoseJson(result.X_WPalm)},
           {"time_ms", TimesJson(result)}};
+}
+
+int ForceClosureCount(const BatchRun& run) {
+  return static_cast<int>(std::count_if(
+      run.results.begin(), run.results.end(),
+      [](const auto& result) { return result.quality && result.quality->force_closure; }));
 }
 
 int OkCount(const BatchRun& run) {
@@ -48,11 +57,14 @@ std::string ResultLine(size_t index, const TrialReport& report) {
     line += "ok, " + Count(report.contacts.size(), "contact", "contacts") + " on " +
             Count(report.contacts_per_link.size(), "link", "links") + " of " +
             Count(static_cast<size_t>(report.fingers_touching), "finger", "fingers");
+  if (result.quality)
+    line += ", " + QualityText(*result.quality);
   else
     line += "error: " + result.error;
   line += ";";
   if (report.approach) line += " approach " + Number(result.approach_ms) + " ms,";
   if (report.autograsp) line += " auto-grasp " + Number(result.autograsp_ms) + " ms,";
+  if (result.quality) line += " quality " + Number(result.quality_ms) + " ms,";
   return line + " total " + Number(result.total_ms) + " ms\n";
 }
 
@@ -73,7 +85,7 @@ Json BatchJson(const BatchRun& run) {
   for (size_t i = 0; i < run.reports.size(); ++i) results.push_back(ResultJson(i, run.reports[i]));
   const Json summary = {{"grasps", run.results.size()},
                         {"ok", OkCount(run)},
-                        {"force_closure", nullptr},
+                        {"force_closure", ForceClosureCount(run)},
                         {"median_total_ms", OptionalJson(MedianTotalMilliseconds(run))},
                         {"grasps_per_second", OptionalJson(GraspsPerSecond(run))},
                         {"threads", run.threads},
@@ -101,8 +113,9 @@ std::string BatchText(const BatchRun& run) {
   if (const auto median = MedianTotalMilliseconds(run))
     text += ", median " + Number(*median) + " ms per grasp";
   if (const auto rate = GraspsPerSecond(run)) text += ", " + Number(*rate) + " grasps/s";
-  text += " on " + Count(static_cast<size_t>(run.threads), "thread", "threads") +
-          "; force closure not computed (grasp analysis does not exist yet)\n";
+  text += " on " + Count(static_cast<size_t>(run.threads), "thread", "threads") + "; " +
+          std::to_string(ForceClosureCount(run)) + " in force closure (L1, " +
+          std::to_string(kTrialConeEdges) + " cone edges)\n";
   return text;
 }
 

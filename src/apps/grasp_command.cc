@@ -3,6 +3,7 @@
 #include "grasp_output.h"
 #include "grasp_setup.h"
 #include "json_values.h"
+#include "trial_quality.h"
 #include "trial_report.h"
 
 namespace graspsim::cli {
@@ -42,6 +43,7 @@ void RunGraspCommand(const GraspCommandOptions& options, std::ostream& out) {
   world_options.link_material = options.material;
   world_options.palm_material_option = world_options.link_material_option = "--material";
   const GraspSetup setup = LoadGraspSetup(world_options);
+  trial_options.evaluate_quality = MakeTrialQualityHook(setup.object);
 
   // The hand starts where the world file puts it, with the file's DOF values.
   const auto& initial = setup.scene.initial_state();

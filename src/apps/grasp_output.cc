@@ -1,7 +1,9 @@
 #include "grasp_output.h"
 
+#include "quality_json.h"
 #include "text_units.h"
 #include "trial_json.h"
+#include "trial_quality.h"
 
 namespace graspsim::cli {
 namespace {
@@ -67,7 +69,7 @@ Json GraspJson(const GraspRun& run) {
           {"joints", JointsJson(result)},
           {"contacts", contacts},
           {"contacts_per_link", ContactsPerLinkJson(run.report)},
-          {"quality", nullptr},
+          {"quality", TrialQualityJson(result)},
           {"time_ms", TimesJson(result)}};
 }
 
@@ -94,9 +96,12 @@ std::string GraspText(const GraspRun& run) {
   text += "  palm " +
           Pose(result.X_WPalm.translation(), math::CanonicalQuaternion(result.X_WPalm)) + "\n";
   text += "  DOFs: " + DofValuesText(hand, result.dof_values) + "\n";
-  text += "  quality: not computed (grasp analysis does not exist yet)\n";
+  text += "  quality (L1, " + std::to_string(kTrialConeEdges) + " cone edges): " +
+          (result.quality ? QualityText(*result.quality) : "not computed (the trial failed)") +
+          "\n";
   text += "  time: approach " + Number(result.approach_ms) + " ms, auto-grasp " +
-          Number(result.autograsp_ms) + " ms, total " + Number(result.total_ms) + " ms\n";
+          Number(result.autograsp_ms) + " ms, quality " + Number(result.quality_ms) +
+          " ms, total " + Number(result.total_ms) + " ms\n";
   if (!run.report.contacts.empty())
     text += Count(run.report.contacts.size(), "contact", "contacts") + " on " + object +
             " (normals into the " + object + "):\n";

@@ -12,6 +12,7 @@
 #include "graspsim/io/mesh_reader.h"
 #include "graspsim/io_inventor/inventor_reader.h"
 #include "info_command.h"
+#include "quality_command.h"
 
 namespace {
 
@@ -42,6 +43,8 @@ int main(int argc, char** argv) {
   CLI::App* grasp = graspsim::cli::AddGraspCommand(app, &grasp_options);
   graspsim::cli::BatchCommandOptions batch_options;
   CLI::App* batch = graspsim::cli::AddBatchCommand(app, &batch_options);
+  graspsim::cli::QualityCommandOptions quality_options;
+  CLI::App* quality = graspsim::cli::AddQualityCommand(app, &quality_options);
 
   try {
     app.parse(argc, argv);
@@ -57,6 +60,7 @@ int main(int argc, char** argv) {
     if (export_command->parsed()) graspsim::cli::RunExportCommand(export_options);
     if (grasp->parsed()) graspsim::cli::RunGraspCommand(grasp_options, std::cout);
     if (batch->parsed()) graspsim::cli::RunBatchCommand(batch_options, std::cout);
+    if (quality->parsed()) graspsim::cli::RunQualityCommand(quality_options, std::cout);
     return 0;
   } catch (const graspsim::InputError& error) {
     return ReportError(error.what());
@@ -65,6 +69,7 @@ int main(int argc, char** argv) {
     const std::string& file = info->parsed()             ? info_options.file
                               : export_command->parsed() ? export_options.file
                               : grasp->parsed()          ? grasp_options.file
+                              : quality->parsed()        ? quality_options.file
                                                          : batch_options.file;
     return ReportError(file.empty() ? error.what() : file + ": " + error.what());
   }

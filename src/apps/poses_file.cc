@@ -1,14 +1,13 @@
 #include "poses_file.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "graspsim/common/error.h"
 #include "input_files.h"
+#include "json_input.h"
 #include "text_units.h"
 
 namespace graspsim::cli {
@@ -97,38 +96,11 @@ class PoseReader {
   const multibody::RobotModel& hand_;
 };
 
-/// nlohmann's messages start with "[json.exception.parse_error.101] ", which says nothing to a
-/// user; the rest names the line, column and problem.
-std::string WithoutExceptionId(std::string message) {
-  if (const auto end = message.find("] "); message.rfind("[json.", 0) == 0 && end != message.npos)
-    message.erase(0, end + 2);
-  return message;
-}
-
-json ParseJsonFile(const std::filesystem::path& file) {
-  CheckInputFile(file, "a poses file");
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in) throw InputError(InputLocation{file.string(), 0, ""}, "cannot read the file");
-  try {
-    return json::parse(text.str());
-  } catch (const json::parse_error& error) {
-    const std::string message = WithoutExceptionId(error.what());
-    throw InputError(InputLocation{file.string(), 0, ""},
-                     "not valid JSON (byte " + std::to_string(error.byte) + "): " + message);
-  } catch (const json::exception& error) {
-    // A number too large for a double (1e400) is not a parse_error and has no byte position.
-    throw InputError(InputLocation{file.string(), 0, ""},
-                     std::string("not valid JSON: ") + WithoutExceptionId(error.what()));
-  }
-}
-
 }  // namespace
 
 std::vector<motion::HandPose> ReadPosesFile(const std::filesystem::path& file,
                                             const multibody::RobotModel& hand) {
-  const json document = ParseJsonFile(file);
+  const json document = ParseJsonFile(file, "a poses file");
   const PoseReader reader(file, hand);
   if (!document.is_object())
     reader.Fail(

@@ -1,5 +1,8 @@
 #include "trial_json.h"
 
+#include "quality_json.h"
+#include "trial_quality.h"
+
 namespace graspsim::cli {
 
 Json StatusJson(const std::optional<motion::MotionStatus>& status) {
@@ -16,6 +19,11 @@ Json ContactsPerLinkJson(const TrialReport& report) {
   return counts;
 }
 
+Json TrialQualityJson(const motion::GraspTrialResult& result) {
+  if (!result.quality) return nullptr;
+  return QualityJson(*result.quality, {{"gws", "L1"}, {"cone_edges", kTrialConeEdges}});
+}
+
 Json JointsJson(const motion::GraspTrialResult& result) {
   Json chains = Json::array();
   for (const auto& chain : result.joint_values) chains.push_back(chain);
@@ -25,7 +33,7 @@ Json JointsJson(const motion::GraspTrialResult& result) {
 Json TimesJson(const motion::GraspTrialResult& result) {
   return {{"approach", result.approach_ms},
           {"autograsp", result.autograsp_ms},
-          {"quality", 0.0},
+          {"quality", result.quality_ms},
           {"total", result.total_ms}};
 }
 

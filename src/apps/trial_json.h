@@ -12,10 +12,13 @@ Json StatusJson(const std::optional<motion::MotionStatus>& status);
 Json ErrorJson(const motion::GraspTrialResult& result);
 /// {"<hand body>": count, ...} over the hand bodies that touch the object.
 Json ContactsPerLinkJson(const TrialReport& report);
+/// {"gws": "L1", "cone_edges": 8, "force_closure", "epsilon", "volume", "worst_wrench",
+/// "facets", "points"}, or null when the trial was not graded (it failed).
+Json TrialQualityJson(const motion::GraspTrialResult& result);
 /// [[q, ...] per chain]
 Json JointsJson(const motion::GraspTrialResult& result);
-/// {"approach", "autograsp", "quality", "total"} in milliseconds; quality is 0 until grasp
-/// analysis exists.
+/// {"approach", "autograsp", "quality", "total"} in milliseconds (0 for a stage that did not
+/// run).
 Json TimesJson(const motion::GraspTrialResult& result);
 
 }  // namespace graspsim::cli

@@ -57,11 +57,20 @@ void ExpectResultSchema(const json& result) {
     EXPECT_TRUE(result.contains(key)) << "no \"" << key << "\" in " << result;
   for (const char* key : {"approach", "autograsp", "quality", "total"})
     EXPECT_TRUE(result["time_ms"].contains(key)) << "no time_ms." << key;
-  // Grasp analysis does not exist yet (issue 5).
-  EXPECT_TRUE(result["force_closure"].is_null());
-  EXPECT_TRUE(result["epsilon"].is_null());
-  EXPECT_TRUE(result["volume"].is_null());
-  EXPECT_EQ(result["time_ms"]["quality"], 0.0);
+  // A trial that succeeded is graded (L1, 8 edges) in its worker thread; a failed one is not.
+  if (result["ok"] == true) {
+    EXPECT_TRUE(result["force_closure"].is_boolean());
+    const double epsilon = result["epsilon"].get<double>();
+    EXPECT_TRUE(epsilon == -1 || epsilon > 0) << epsilon;
+    EXPECT_EQ(result["force_closure"].get<bool>(), epsilon > 0);
+    EXPECT_GE(result["volume"].get<double>(), 0);
+    EXPECT_GT(result["time_ms"]["quality"].get<double>(), 0);
+  } else {
+    EXPECT_TRUE(result["force_closure"].is_null());
+    EXPECT_TRUE(result["epsilon"].is_null());
+    EXPECT_TRUE(result["volume"].is_null());
+    EXPECT_EQ(result["time_ms"]["quality"], 0.0);
+  }
 }
 
 TEST_F(CliBatchTest, ReportsEachPoseAndGoesOnPastTheFailures) {
@@ -120,7 +129,9 @@ TEST_F(CliBatchTest, ReportsEachPoseAndGoesOnPastTheFailures) {
     EXPECT_TRUE(summary.contains(key)) << "no summary." << key;
   EXPECT_EQ(summary["grasps"], 3);
   EXPECT_EQ(summary["ok"], 1);
-  EXPECT_TRUE(summary["force_closure"].is_null());
+  int closures = 0;
+  for (const auto& result : results) closures += result["force_closure"] == true ? 1 : 0;
+  EXPECT_EQ(summary["force_closure"], closures);
   EXPECT_EQ(summary["threads"], 1);
   EXPECT_GT(summary["median_total_ms"].get<double>(), 0);
   EXPECT_GT(summary["grasps_per_second"].get<double>(), 0);

@@ -40,8 +40,20 @@ void ExpectGraspSchema(const json& grasp) {
     EXPECT_TRUE(grasp.contains(key)) << "no \"" << key << "\"";
   for (const char* key : {"approach", "autograsp", "quality", "total"})
     EXPECT_TRUE(grasp["time_ms"].contains(key)) << "no time_ms." << key;
-  // Grasp analysis does not exist yet (issue 5).
-  EXPECT_TRUE(grasp["quality"].is_null());
+  // The quality of a successful trial: the L1 space of 8-edge cones.
+  if (grasp["ok"] == true) {
+    const json& quality = grasp["quality"];
+    for (const char* key : {"gws", "cone_edges", "force_closure", "epsilon", "volume",
+                            "worst_wrench", "facets", "points"})
+      EXPECT_TRUE(quality.contains(key)) << "no quality." << key;
+    EXPECT_EQ(quality["gws"], "L1");
+    EXPECT_EQ(quality["cone_edges"], 8);
+    EXPECT_TRUE(quality["epsilon"].is_number());
+    EXPECT_TRUE(quality["volume"].is_number());
+    EXPECT_EQ(quality["worst_wrench"].size(), 6u);
+  } else {
+    EXPECT_TRUE(grasp["quality"].is_null());
+  }
   for (const auto& contact : grasp["contacts"])
     for (const char* key : {"hand_body", "chain", "link", "object_body", "position",
                             "hand_position", "normal", "distance", "mu_static", "mu_kinetic"})
@@ -127,13 +139,31 @@ TEST(CliGrasp, ContactThresholdOptionIsInMillimetres) {
   EXPECT_EQ(grasp["time_ms"]["approach"], 0.0);
 }
 
+TEST(CliGrasp, JsonHasNumbersForEpsilonAndVolume) {
+  // The Barrett on the mug touches it 5 times with µ = 0.2: a full 6-D L1 space that does not
+  // hold the origin (tests/unit/grasp/object_grasp_test.cc finds the same).
+  const json grasp = RunCliJson({"grasp", BarrettMug(), "--approach", "250", "--json"});
+  ASSERT_EQ(grasp["ok"], true);
+  const json& quality = grasp["quality"];
+  ASSERT_TRUE(quality.is_object()) << quality;
+  EXPECT_EQ(quality["force_closure"], false);
+  EXPECT_EQ(quality["epsilon"].get<double>(), -1);
+  EXPECT_GT(quality["volume"].get<double>(), 0);
+  EXPECT_GT(quality["facets"].get<int>(), 0);
+  EXPECT_EQ(quality["points"].get<size_t>(), 8 * grasp["contacts"].size());
+  EXPECT_GT(grasp["time_ms"]["quality"].get<double>(), 0);
+  EXPECT_GE(grasp["time_ms"]["total"].get<double>(), grasp["time_ms"]["quality"].get<double>());
+}
+
 TEST(CliGrasp, TextOutputListsEveryContact) {
   const auto run = RunCli({"grasp", BarrettMug(), "--approach", "250"});
   ASSERT_EQ(run.exit_code, 0) << Describe(run);
   EXPECT_EQ(run.err, "");
   EXPECT_EQ(run.out.rfind(BarrettMug() + ": Barrett grasps mug: ", 0), 0u) << run.out;
   EXPECT_NE(run.out.find("approach: contact, palm moved "), std::string::npos) << run.out;
-  EXPECT_NE(run.out.find("quality: not computed"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("quality (L1, 8 cone edges): not force closure, volume "),
+            std::string::npos)
+      << run.out;
 
   const json grasp = RunCliJson({"grasp", BarrettMug(), "--approach", "250", "--json"});
   size_t contact_lines = 0;

@@ -1,0 +1,16 @@
+// The quality `grasp` and `batch` report for a trial: the L1 wrench space with 8 cone edges
+// (GraspIt!'s defaults), ε and volume, from the contacts on the object in its own frame.
+#pragma once
+
+#include "graspsim/motion/grasp_trial.h"
+
+namespace graspsim::cli {
+
+inline constexpr int kTrialConeEdges = 8;
+
+/// A hook for GraspTrialOptions::evaluate_quality grading grasps of world body `object`. A
+/// problem the grasp layer refuses (an object without a max radius) is reported in the
+/// quality's `problem`, never thrown: the hook runs on a batch's worker threads.
+motion::TrialQualityHook MakeTrialQualityHook(int object);
+
+}  // namespace graspsim::cli
