@@ -17,9 +17,10 @@ struct GraspQuality {
   /// min over facets of −offset when force closure, −1 otherwise (as GraspIt! reports it).
   double epsilon = -1;
   std::optional<double> volume;  ///< as WrenchSpace::volume
-  /// The unit outward normal of the facet nearest the origin: the direction in which the
-  /// grasp resists least (a disturbance along −worst_wrench pushes the object through that
-  /// facet). Zero without a hull.
+  /// The unit outward normal of the facet with the smallest −offset: with force closure the
+  /// facet nearest the origin, the direction in which the grasp resists least (a disturbance
+  /// along −worst_wrench pushes the object through that facet first); without, the facet the
+  /// origin lies farthest outside of. Zero without a hull.
   Wrench worst_wrench = Wrench::Zero();
   int facets = 0;
   int points = 0;
