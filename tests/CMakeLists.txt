@@ -34,8 +34,7 @@ graspsim_add_test_suite(geometry_tests unit/geometry graspsim::geometry)
 graspsim_add_test_suite(multibody_tests unit/multibody graspsim::multibody)
 graspsim_add_test_suite(collision_tests unit/collision graspsim::collision graspsim::io
   graspsim::io_inventor)
-graspsim_add_test_suite(grasp_tests unit/grasp graspsim::grasp graspsim::motion graspsim::io
-  graspsim::io_inventor)
+graspsim_add_test_suite(grasp_tests unit/grasp graspsim::grasp graspsim::motion graspsim::io)
 graspsim_add_test_suite(motion_tests unit/motion graspsim::motion graspsim::io
   graspsim::io_inventor)
 graspsim_add_test_suite(io_tests unit/io graspsim::io graspsim::io_inventor)
