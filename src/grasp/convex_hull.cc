@@ -1,5 +1,7 @@
 #include <sstream>
 
+#include <Eigen/Eigenvalues>
+
 #include <libqhullcpp/Qhull.h>
 #include <libqhullcpp/QhullError.h>
 #include <libqhullcpp/QhullFacet.h>
@@ -28,44 +30,78 @@ std::string FirstSentence(const std::string& text) {
 
 }  // namespace
 
-ConvexHull6 CalcConvexHull6(const std::vector<Wrench>& points, bool with_volume,
-                            const char* options) {
-  ConvexHull6 hull;
-  if (points.size() < 7) {
-    hull.problem = std::to_string(points.size()) + " wrenches cannot span 6 dimensions (7 needed)";
-    if (with_volume) hull.volume = 0.0;
-    return hull;
-  }
-  std::vector<double> coordinates;
-  coordinates.reserve(points.size() * 6);
-  for (const Wrench& w : points) coordinates.insert(coordinates.end(), w.data(), w.data() + 6);
+int CalcAffineDimension(const std::vector<Wrench>& points) {
+  if (points.size() < 2) return 0;
+  Wrench mean = Wrench::Zero();
+  for (const Wrench& w : points) mean += w;
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix<double, 6, 6> scatter = Eigen::Matrix<double, 6, 6>::Zero();
+  for (const Wrench& w : points) scatter += (w - mean) * (w - mean).transpose();
+  const Wrench variances =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>>(scatter, Eigen::EigenvaluesOnly)
+          .eigenvalues();
+  const double largest = variances.maxCoeff();
+  if (!(largest > 0)) return 0;
+  // Variances are squared lengths: 1e-20 of the largest is a thickness of 1e-10 of the extent.
+  return static_cast<int>((variances.array() > 1e-20 * largest).count());
+}
 
+namespace {
+
+/// One qhull run; false (with `problem` set) when qhull stops with an error.
+bool RunQhull(const std::vector<double>& coordinates, bool with_volume, const char* options,
+              ConvexHull6* hull) {
   orgQhull::Qhull qhull;
   std::ostringstream output, errors;
   qhull.setOutputStream(&output);
   qhull.setErrorStream(&errors);
   try {
-    qhull.runQhull("", 6, static_cast<int>(points.size()), coordinates.data(), options);
+    qhull.runQhull("", 6, static_cast<int>(coordinates.size() / 6), coordinates.data(), options);
     for (const orgQhull::QhullFacet& facet : qhull.facetList()) {
       const orgQhull::QhullHyperplane plane = facet.hyperplane();
       WrenchSpaceFacet out;
       for (int i = 0; i < 6; ++i) out.normal[i] = plane.coordinates()[i];
       out.offset = plane.offset();
-      hull.facets.push_back(out);
+      hull->facets.push_back(out);
     }
     for (const orgQhull::QhullVertex& vertex : qhull.vertexList())
-      hull.vertices.push_back(static_cast<std::size_t>(vertex.point().id()));
-    if (with_volume) hull.volume = qhull.volume();
+      hull->vertices.push_back(static_cast<std::size_t>(vertex.point().id()));
+    if (with_volume) hull->volume = qhull.volume();
+    return true;
   } catch (const orgQhull::QhullError& error) {
-    // Flat (lower-dimensional) input is the usual cause: that is an answer, not a failure.
-    hull.facets.clear();
-    hull.vertices.clear();
-    hull.volume.reset();
+    hull->facets.clear();
+    hull->vertices.clear();
+    hull->volume.reset();
     // qhull writes its message to the error stream; the exception may hold only the code.
     const std::string message = errors.str().empty() ? error.what() : errors.str();
-    hull.problem = "qhull: " + FirstSentence(message);
+    hull->problem = "qhull: " + FirstSentence(message);
+    return false;
   }
-  if (with_volume && !hull.volume) hull.volume = 0.0;
+}
+
+}  // namespace
+
+ConvexHull6 CalcConvexHull6(const std::vector<Wrench>& points, bool with_volume) {
+  ConvexHull6 hull;
+  if (with_volume) hull.volume = 0.0;
+  // Flat input is the common degenerate grasp; qhull would say so too, but only after printing
+  // a page of diagnostics into our buffer, and a joggled retry must not turn it into a thin hull.
+  if (const int dimension = CalcAffineDimension(points); dimension < 6) {
+    hull.problem = "the " + std::to_string(points.size()) + " wrenches span only " +
+                   std::to_string(dimension) + " of the 6 wrench dimensions";
+    return hull;
+  }
+  std::vector<double> coordinates;
+  coordinates.reserve(points.size() * 6);
+  for (const Wrench& w : points) coordinates.insert(coordinates.end(), w.data(), w.data() + 6);
+  if (RunQhull(coordinates, with_volume, kQhullOptions, &hull)) return hull;
+  const std::string first_problem = hull.problem;
+  if (RunQhull(coordinates, with_volume, kJoggledQhullOptions, &hull)) {
+    hull.problem.clear();
+    return hull;
+  }
+  hull.problem = first_problem + "; joggled: " + hull.problem;
+  if (with_volume) hull.volume = 0.0;
   return hull;
 }
 

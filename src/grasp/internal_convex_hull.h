@@ -25,8 +25,16 @@ struct ConvexHull6 {
 /// on as that qhull did. No QJ (HEAD's joggle): flat input must stay flat, so that a grasp that
 /// cannot resist every wrench is reported as such instead of as a thin hull.
 inline constexpr const char* kQhullOptions = "Qx C-0.0001 Q12";
+/// Even with Q12, qhull 8 sometimes gives up on the many nearly coincident ridges of an L∞
+/// space ("QH6271 topology error ... wide merge"). Points that do span 6-D are then hulled
+/// again with their input joggled (GraspIt! HEAD's QJ), which never needs merging.
+inline constexpr const char* kJoggledQhullOptions = "QJ";
 
-ConvexHull6 CalcConvexHull6(const std::vector<Wrench>& points, bool with_volume,
-                            const char* options = kQhullOptions);
+/// The dimension of the affine hull of `points` (0 for none or one point): the number of
+/// principal axes of the centred points with a variance above 1e-20 of the largest.
+int CalcAffineDimension(const std::vector<Wrench>& points);
+
+/// The hull of `points` in 6-D; no hull (and `problem` says why) when they span less than 6-D.
+ConvexHull6 CalcConvexHull6(const std::vector<Wrench>& points, bool with_volume);
 
 }  // namespace graspsim::grasp::internal

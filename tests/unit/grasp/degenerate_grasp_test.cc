@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "grasp/internal_convex_hull.h"
 #include "graspsim/common/error.h"
 #include "graspsim/grasp/grasp_quality.h"
 #include "random_grasps.h"
@@ -104,3 +105,22 @@ TEST(DegenerateGrasps, TooLargeALinfSpaceIsRefusedWithTheCount) {
 
 }  // namespace
 }  // namespace graspsim::grasp
+
+namespace graspsim::grasp::internal {
+namespace {
+
+TEST(AffineDimension, CountsTheDirectionsThePointsSpan) {
+  EXPECT_EQ(CalcAffineDimension({}), 0);
+  EXPECT_EQ(CalcAffineDimension({Wrench::Ones()}), 0);
+  std::vector<Wrench> points{Wrench::Zero()};
+  for (int i = 0; i < 6; ++i) {
+    points.push_back(Wrench::Unit(i) * (i + 1));
+    EXPECT_EQ(CalcAffineDimension(points), i + 1);
+    // A point in the span already there adds no direction.
+    points.push_back(points[1] * 0.5 + points.back() * 0.25);
+    EXPECT_EQ(CalcAffineDimension(points), i + 1);
+  }
+}
+
+}  // namespace
+}  // namespace graspsim::grasp::internal

@@ -18,7 +18,8 @@ struct RandomGraspCase {
 };
 
 /// Random grasps with 4 to `max_contacts` contacts, µ in [0.3, 1], force closure or not.
-std::vector<RandomGraspCase> RandomGrasps(int count, int cone_edges, int max_contacts = 6) {
+std::vector<RandomGraspCase> RandomGrasps(int count, int cone_edges, int max_contacts = 6,
+                                          double torque_scale = 1) {
   std::mt19937 random(20240605);
   std::uniform_int_distribution<int> contacts(4, max_contacts);
   std::uniform_real_distribution<double> mu(0.3, 1.0);
@@ -26,6 +27,7 @@ std::vector<RandomGraspCase> RandomGrasps(int count, int cone_edges, int max_con
   for (int i = 0; i < count; ++i) {
     RandomGraspCase entry;
     entry.grasp = testing::RandomSphereGrasp(random, contacts(random), mu(random));
+    entry.grasp.max_radius *= torque_scale;
     entry.wrenches = CalcGraspWrenches(entry.grasp, cone_edges);
     cases.push_back(std::move(entry));
   }
@@ -54,7 +56,11 @@ TEST(QualityInvariants, EveryContactWrenchIsInsideItsHullAndNoVertexIsNearerThan
 TEST(QualityInvariants, TheLinfSpaceHoldsTheL1Space) {
   int closures = 0;
   // 4 edges, at most 5 contacts: at most 5^5 L∞ points (a 6-D hull of 5^6 takes seconds).
-  for (const auto& entry : RandomGrasps(10, 4, 5)) {
+  // Torques over twice the radius: qhull 8 gives up on some of those L∞ spaces with its merging
+  // options ("wide merge") and must be retried joggled.
+  std::vector<RandomGraspCase> cases = RandomGrasps(10, 4, 5);
+  for (auto& entry : RandomGrasps(10, 4, 5, 2)) cases.push_back(std::move(entry));
+  for (const auto& entry : cases) {
     const WrenchSpace l1 = BuildWrenchSpace(entry.wrenches, {});
     WrenchSpaceOptions linf_options;
     linf_options.norm = WrenchSpaceNorm::kLinf;
@@ -69,7 +75,7 @@ TEST(QualityInvariants, TheLinfSpaceHoldsTheL1Space) {
       EXPECT_GE(qinf.epsilon, q1.epsilon - kMergeTolerance);
     }
   }
-  EXPECT_GT(closures, 2);
+  EXPECT_GT(closures, 5);
 }
 
 TEST(QualityInvariants, EpsilonGrowsWithFriction) {
