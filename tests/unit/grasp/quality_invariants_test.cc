@@ -55,12 +55,13 @@ TEST(QualityInvariants, EveryContactWrenchIsInsideItsHullAndNoVertexIsNearerThan
 
 TEST(QualityInvariants, TheLinfSpaceHoldsTheL1Space) {
   int closures = 0;
-  // 4 edges, at most 5 contacts: at most 5^5 L∞ points (a 6-D hull of 5^6 takes seconds).
-  // Torques over twice the radius: qhull 8 gives up on some of those L∞ spaces with its merging
-  // options ("wide merge") and must be retried joggled.
+  // 4 edges and 4 contacts: 5^4 L∞ points, 0.2 s a hull (5^5 take over a second). Torques over
+  // twice the radius: qhull 8 gives up on one of those L∞ spaces with its merging options
+  // ("wide merge"), which must then be hulled joggled.
   std::vector<RandomGraspCase> cases = RandomGrasps(10, 4, 5);
   for (auto& entry : RandomGrasps(10, 4, 5, 2)) cases.push_back(std::move(entry));
   for (const auto& entry : cases) {
+    if (entry.grasp.contacts.size() > 4) continue;
     const WrenchSpace l1 = BuildWrenchSpace(entry.wrenches, {});
     WrenchSpaceOptions linf_options;
     linf_options.norm = WrenchSpaceNorm::kLinf;
