@@ -1,3 +1,4 @@
+#include <cctype>
 #include <sstream>
 
 #include <Eigen/Eigenvalues>
@@ -19,11 +20,13 @@ namespace {
 /// simplex is flat ...") and goes on for pages; its first sentence says what went wrong.
 std::string FirstSentence(const std::string& text) {
   std::string sentence;
-  for (char c : text) {
-    if (c == '\n' || c == '\t') c = ' ';
+  for (std::size_t i = 0; i < text.size() && sentence.size() < 160; ++i) {
+    const char c = std::isspace(static_cast<unsigned char>(text[i])) ? ' ' : text[i];
     if (c == ' ' && (sentence.empty() || sentence.back() == ' ')) continue;
     sentence += c;
-    if (c == '.' || sentence.size() >= 160) break;
+    // A full stop ends the sentence; the point of a number ("113.5") does not.
+    if (c == '.' && (i + 1 == text.size() || std::isspace(static_cast<unsigned char>(text[i + 1]))))
+      break;
   }
   return sentence;
 }
