@@ -1,6 +1,8 @@
 // Where the tests find GraspIt!'s sample files and our own test data.
 #pragma once
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -24,7 +26,9 @@ inline std::filesystem::path TestDataDir() { return GRASPSIM_TEST_DATA_DIR; }
 /// A fresh empty folder under the system temp dir, unique to the running test.
 inline std::filesystem::path MakeScratchDir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string name = std::string("graspsim_") + info->test_suite_name() + "_" + info->name();
+  // The process id keeps two test runs (two checkouts, a sanitizer build) out of each other's way.
+  std::string name = std::string("graspsim_") + info->test_suite_name() + "_" + info->name() + "_" +
+                     std::to_string(::getpid());
   for (char& c : name)
     if (c == '/') c = '_';
   auto dir = std::filesystem::temp_directory_path() / name;
