@@ -55,9 +55,6 @@ double Advancer::ExactDistance(Pair* p) {
 bool Advancer::Within(const Pair& p, double distance) const {
   const auto& model = scene_.collision();
   const auto& X = state_->X_WBody;
-  if (collision::CalcRootDistanceBound(model.geometry(p.a), X[p.a], model.geometry(p.b), X[p.b]) >
-      distance)
-    return false;
   return collision::AreWithin(model.geometry(p.a), X[p.a], model.geometry(p.b), X[p.b], distance);
 }
 

@@ -140,9 +140,8 @@ void FindAllContacts(const Scene& scene, SceneState* state) {
     if (collision::CalcRootDistanceBound(model.geometry(a), X[a], model.geometry(b), X[b]) >
         threshold)
       continue;
-    const auto bound =
-        collision::CalcDistanceBound(model.geometry(a), X[a], model.geometry(b), X[b], 0.0);
-    if (bound.colliding || bound.upper > threshold) continue;
+    // No exact distance first: the proximity search inside FindContacts finds nothing for a
+    // pair farther apart than the threshold and gives up on an interpenetrating one.
     for (auto& contact :
          collision::FindContacts(model, a, b, X, scene.world().materials, {threshold, 8})) {
       state->contacts.push_back(collision::MateOf(contact, X[b]));
