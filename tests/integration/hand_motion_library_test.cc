@@ -9,23 +9,11 @@
 #include "graspsim/io/mesh_reader.h"
 #include "graspsim/io_inventor/inventor_reader.h"
 #include "graspsim/motion/grasp_trial.h"
+#include "motion_checks.h"
 #include "test_samples.h"
 
 namespace graspsim::motion {
 namespace {
-
-void ExpectLegal(const Scene& scene, const SceneState& state) {
-  EXPECT_TRUE(FindCollisions(scene, state).empty());
-  for (const auto& contact : state.contacts) {
-    EXPECT_GT(contact.distance, 0);
-    EXPECT_LE(contact.distance, scene.contact_threshold());
-  }
-  const auto& model = *scene.world().robots[0].model;
-  for (size_t i = 0; i < model.dofs.size(); ++i) {
-    EXPECT_GE(state.world.robots[0].dof_values[i], model.dofs[i].min_value - 1e-12);
-    EXPECT_LE(state.world.robots[0].dof_values[i], model.dofs[i].max_value + 1e-12);
-  }
-}
 
 void CloseAndOpen(const std::filesystem::path& robot_file) {
   SCOPED_TRACE(robot_file.string());
@@ -39,7 +27,7 @@ void CloseAndOpen(const std::filesystem::path& robot_file) {
   const auto grasp = AutoGrasp(scene, &state, 0);
   EXPECT_TRUE(grasp.status == MotionStatus::kReached || grasp.status == MotionStatus::kContact)
       << ToString(grasp.status) << ": " << grasp.message;
-  ExpectLegal(scene, state);
+  testing::ExpectLegalState(scene, state);
   // Something closed: a DOF that auto-grasp drives has moved.
   bool moved = false;
   for (size_t i = 0; i < model.dofs.size(); ++i)
@@ -49,7 +37,7 @@ void CloseAndOpen(const std::filesystem::path& robot_file) {
   const auto open = AutoOpen(scene, &state, 0);
   EXPECT_TRUE(open.status == MotionStatus::kReached || open.status == MotionStatus::kContact)
       << ToString(open.status) << ": " << open.message;
-  ExpectLegal(scene, state);
+  testing::ExpectLegalState(scene, state);
 }
 
 TEST(HandMotionLibrary, EveryHandOfOurLibraryClosesAndOpensLegally) {

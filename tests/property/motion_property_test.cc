@@ -7,41 +7,47 @@
 #include "graspsim/geometry/primitive_meshes.h"
 #include "graspsim/motion/motion.h"
 #include "random_poses.h"
+#include "test_worlds.h"
 
 namespace graspsim::motion {
 namespace {
 
 using multibody::BodyRole;
 
-multibody::WorldBody Body(const std::string& name, geometry::TriangleMesh mesh, BodyRole role) {
-  auto body = std::make_shared<multibody::BodyModel>();
-  body->name = name;
-  body->mesh = std::make_shared<const geometry::TriangleMesh>(std::move(mesh));
-  return {body, role, ""};
-}
-
 using graspsim::testing::RandomPose;
 
 TEST(RandomMoves, NeverInterpenetrateAndContactsStayWithinTheThreshold) {
   multibody::World world;
-  auto add = [&](multibody::WorldBody body, const math::RigidTransform& X) {
-    world.model.bodies.push_back(std::move(body));
-    world.state.X_WBody.push_back(X);
-  };
   math::RigidTransform X = math::RigidTransform::Identity();
   // Free bodies 0–2 start far apart; obstacles: a thin plate, a sphere, a long bar.
   X.translation() = math::Vector3(-0.08, -0.08, 0);
-  add(Body("cube", geometry::MakeBoxMesh({0.02, 0.03, 0.015}), BodyRole::kGraspable), X);
+  testing::Add(
+      &world,
+      testing::MakeBody("cube", geometry::MakeBoxMesh({0.02, 0.03, 0.015}), BodyRole::kGraspable),
+      X);
   X.translation() = math::Vector3(0.08, -0.08, 0);
-  add(Body("ball", geometry::MakeSphereMesh(0.012, 24, 12), BodyRole::kGraspable), X);
+  testing::Add(
+      &world,
+      testing::MakeBody("ball", geometry::MakeSphereMesh(0.012, 24, 12), BodyRole::kGraspable), X);
   X.translation() = math::Vector3(-0.08, 0.08, 0);
-  add(Body("can", geometry::MakeCylinderMesh(0.01, 0.04, 20), BodyRole::kGraspable), X);
+  testing::Add(
+      &world,
+      testing::MakeBody("can", geometry::MakeCylinderMesh(0.01, 0.04, 20), BodyRole::kGraspable),
+      X);
   X.translation() = math::Vector3(0, 0, 0);
-  add(Body("plate", geometry::MakeBoxMesh({0.12, 0.12, 0.0005}), BodyRole::kObstacle), X);
+  testing::Add(
+      &world,
+      testing::MakeBody("plate", geometry::MakeBoxMesh({0.12, 0.12, 0.0005}), BodyRole::kObstacle),
+      X);
   X.translation() = math::Vector3(0.05, 0.05, 0.04);
-  add(Body("sphere", geometry::MakeSphereMesh(0.02, 32, 16), BodyRole::kObstacle), X);
+  testing::Add(
+      &world,
+      testing::MakeBody("sphere", geometry::MakeSphereMesh(0.02, 32, 16), BodyRole::kObstacle), X);
   X.translation() = math::Vector3(0, -0.03, -0.04);
-  add(Body("bar", geometry::MakeBoxMesh({0.15, 0.005, 0.005}), BodyRole::kObstacle), X);
+  testing::Add(
+      &world,
+      testing::MakeBody("bar", geometry::MakeBoxMesh({0.15, 0.005, 0.005}), BodyRole::kObstacle),
+      X);
   Scene scene(std::move(world));
   auto state = MakeSceneState(scene, scene.initial_state());
   ASSERT_TRUE(FindCollisions(scene, state).empty());

@@ -8,18 +8,15 @@
 #include "graspsim/collision/collision_model.h"
 #include "graspsim/geometry/primitive_meshes.h"
 #include "random_poses.h"
+#include "test_worlds.h"
 
 namespace graspsim::collision {
 namespace {
 
 multibody::WorldModel TwoBodies(geometry::TriangleMesh a, geometry::TriangleMesh b) {
   multibody::WorldModel world;
-  for (auto* mesh : {&a, &b}) {
-    auto body = std::make_shared<multibody::BodyModel>();
-    body->name = mesh == &a ? "a" : "b";
-    body->mesh = std::make_shared<const geometry::TriangleMesh>(std::move(*mesh));
-    world.bodies.push_back({body, multibody::BodyRole::kGraspable, ""});
-  }
+  world.bodies.push_back(testing::MakeBody("a", std::move(a), multibody::BodyRole::kGraspable));
+  world.bodies.push_back(testing::MakeBody("b", std::move(b), multibody::BodyRole::kGraspable));
   return world;
 }
 

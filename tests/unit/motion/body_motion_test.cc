@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "graspsim/motion/motion.h"
-#include "motion_test_worlds.h"
+#include "test_worlds.h"
 
 namespace graspsim::motion {
 namespace {

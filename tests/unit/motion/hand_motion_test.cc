@@ -11,8 +11,9 @@
 #include "graspsim/io_inventor/inventor_reader.h"
 #include "graspsim/motion/grasp_trial.h"
 #include "graspsim/motion/motion.h"
-#include "motion_test_worlds.h"
+#include "motion_checks.h"
 #include "test_samples.h"
+#include "test_worlds.h"
 
 namespace graspsim::motion {
 namespace {
@@ -32,21 +33,6 @@ std::set<int> FingersTouching(const Scene& scene, const SceneState& state, int r
 }
 
 // Every contact within the threshold, nothing interpenetrating, DOFs inside their ranges.
-void ExpectLegal(const Scene& scene, const SceneState& state) {
-  EXPECT_TRUE(FindCollisions(scene, state).empty());
-  for (const auto& contact : state.contacts) {
-    EXPECT_GT(contact.distance, 0);
-    EXPECT_LE(contact.distance, scene.contact_threshold());
-  }
-  for (size_t r = 0; r < scene.world().robots.size(); ++r) {
-    const auto& model = *scene.world().robots[r].model;
-    for (size_t i = 0; i < model.dofs.size(); ++i) {
-      EXPECT_GE(state.world.robots[r].dof_values[i], model.dofs[i].min_value - 1e-12);
-      EXPECT_LE(state.world.robots[r].dof_values[i], model.dofs[i].max_value + 1e-12);
-    }
-  }
-}
-
 TEST(AutoGrasp, OurBarrettApproachesAndClosesOnTheMug) {
   Scene scene(io::LoadWorldFile(graspsim::testing::SourceDir() / "worlds/barrett_mug.xml"));
   auto state = MakeSceneState(scene, scene.initial_state());
@@ -55,10 +41,10 @@ TEST(AutoGrasp, OurBarrettApproachesAndClosesOnTheMug) {
   EXPECT_EQ(approach.status, MotionStatus::kContact);
   EXPECT_GT(approach.fraction, 0);
   EXPECT_LT(approach.fraction, 1);
-  ExpectLegal(scene, state);
+  testing::ExpectLegalState(scene, state);
   const auto grasp = AutoGrasp(scene, &state, 0);
   EXPECT_EQ(grasp.status, MotionStatus::kContact);
-  ExpectLegal(scene, state);
+  testing::ExpectLegalState(scene, state);
   EXPECT_GE(FingersTouching(scene, state, 0, 0).size(), 2u);
   // The spread DOF (default velocity 0) does not move.
   EXPECT_EQ(state.world.robots[0].dof_values[0], scene.initial_state().robots[0].dof_values[0]);
@@ -71,7 +57,7 @@ TEST(AutoGrasp, AutoOpenReleasesTheClutchAndOpensTheHand) {
   AutoGrasp(scene, &state, 0);
   const auto open = AutoOpen(scene, &state, 0);
   EXPECT_NE(open.status, MotionStatus::kBlocked);
-  ExpectLegal(scene, state);
+  testing::ExpectLegalState(scene, state);
   const auto& model = *scene.world().robots[0].model;
   const auto& robot = state.world.robots[0];
   for (size_t i = 1; i < model.dofs.size(); ++i) {
@@ -107,7 +93,7 @@ TEST(AutoGrasp, BreakawayKeepsClosingTheDistalJointWhenTheProximalLinkIsBlocked)
   ASSERT_TRUE(FindCollisions(scene, state).empty());
   const auto grasp = AutoGrasp(scene, &state, 0);
   EXPECT_EQ(grasp.status, MotionStatus::kContact);
-  ExpectLegal(scene, state);
+  testing::ExpectLegalState(scene, state);
   const int proximal = scene.link_body(0, 0, 1);
   EXPECT_FALSE(ContactsOn(state, proximal).empty());
   const auto& robot = state.world.robots[0];
@@ -131,7 +117,7 @@ TEST(AutoGrasp, ParallelGripperClosesBothJawsOnTheMug) {
   auto state = MakeSceneState(scene, scene.initial_state());
   ASSERT_TRUE(FindCollisions(scene, state).empty());
   const auto grasp = AutoGrasp(scene, &state, 0);
-  ExpectLegal(scene, state);
+  testing::ExpectLegalState(scene, state);
   EXPECT_EQ(grasp.status, MotionStatus::kContact);
   EXPECT_EQ(FingersTouching(scene, state, 0, 0).size(), 2u);
 }
@@ -161,7 +147,7 @@ TEST_F(SampleBarrett, ClosesOnThePlannerMugWithAtLeastTwoFingers) {
   ASSERT_TRUE(FindCollisions(scene, state).empty());
   const auto grasp = AutoGrasp(scene, &state, 0);
   EXPECT_EQ(grasp.status, MotionStatus::kContact);
-  ExpectLegal(scene, state);
+  testing::ExpectLegalState(scene, state);
   EXPECT_GE(FingersTouching(scene, state, 0, 0).size(), 2u);
 }
 

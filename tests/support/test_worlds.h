@@ -1,4 +1,4 @@
-// Small worlds built in code for motion tests: boxes, plates and spheres in metres.
+// Small worlds built in code for collision and motion tests: boxes, plates and spheres in metres.
 #pragma once
 
 #include <memory>
@@ -7,10 +7,11 @@
 #include "graspsim/geometry/primitive_meshes.h"
 #include "graspsim/multibody/world.h"
 
-namespace graspsim::motion::testing {
+namespace graspsim::testing {
 
 inline multibody::WorldBody MakeBody(const std::string& name, geometry::TriangleMesh mesh,
-                                     multibody::BodyRole role, const std::string& material) {
+                                     multibody::BodyRole role,
+                                     const std::string& material = "wood") {
   auto body = std::make_shared<multibody::BodyModel>();
   body->name = name;
   body->material = material;
@@ -31,4 +32,4 @@ inline void Add(multibody::World* world, multibody::WorldBody body,
   world->state.X_WBody.push_back(X_WB);
 }
 
-}  // namespace graspsim::motion::testing
+}  // namespace graspsim::testing
