@@ -37,7 +37,7 @@ class DofMotion {
   void SetUp(const std::vector<double>& targets, const std::vector<double>& rates);
   void ComputeJointRates();
   bool ApplyContactStops(int event_pair);
-  void StopChainAt(int chain, int link);
+  bool StopChainAt(int chain, int link);
   std::vector<collision::PointSpeedBound> BodySpeeds();
   double NextEventTime() const;
   void Place(double s);
@@ -177,9 +177,16 @@ void DofMotion::CalcJointFrames() {
   }
 }
 
-void DofMotion::StopChainAt(int chain, int link) {
-  for (int j = model_.chains[chain].links[link].last_joint; j >= 0; --j)
-    if (q_rate_[chain][j] != 0) stopped_[chain][j] |= StopBit(q_rate_[chain][j]);
+// Returns whether a joint gained a stop.
+bool DofMotion::StopChainAt(int chain, int link) {
+  bool added = false;
+  for (int j = model_.chains[chain].links[link].last_joint; j >= 0; --j) {
+    if (q_rate_[chain][j] == 0) continue;
+    const int bit = StopBit(q_rate_[chain][j]);
+    added |= (stopped_[chain][j] & bit) == 0;
+    stopped_[chain][j] |= bit;
+  }
+  return added;
 }
 
 // Stops the chains whose links a contact holds back: a link touching the body of the event
@@ -190,11 +197,8 @@ bool DofMotion::ApplyContactStops(int event_pair) {
   if (event_pair >= 0) {
     const auto [a, b] = advancer_->pair(event_pair);
     for (int body : {a, b})
-      if (body_chain_[body] >= 0 && body_moving_[body]) {
-        auto before = stopped_;
-        StopChainAt(body_chain_[body], body_link_[body]);
-        changed |= before != stopped_;
-      }
+      if (body_chain_[body] >= 0 && body_moving_[body])
+        changed |= StopChainAt(body_chain_[body], body_link_[body]);
   }
   for (int pass = 0; pass < 100; ++pass) {
     ComputeJointRates();
@@ -212,11 +216,8 @@ bool DofMotion::ApplyContactStops(int event_pair) {
                  ? rate * axis_W_[chain][j].cross(contact.p_W - origin_W_[chain][j])
                  : rate * axis_W_[chain][j];
       }
-      if (v.dot(contact.nhat_W) < -1e-9) {
-        auto before = stopped_;
-        StopChainAt(chain, body_link_[contact.body]);
-        if (before != stopped_) stopped_any = true;
-      }
+      if (v.dot(contact.nhat_W) < -1e-9)
+        stopped_any |= StopChainAt(chain, body_link_[contact.body]);
     }
     if (!stopped_any) break;
     changed = true;
