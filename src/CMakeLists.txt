@@ -5,7 +5,7 @@ graspsim_add_layer(geometry
           geometry/internal_mesh_checks.cc
   PUBLIC_DEPS graspsim::math)
 graspsim_add_layer(multibody
-  SOURCES multibody/material.cc multibody/robot.cc multibody/world.cc
+  SOURCES multibody/material.cc multibody/robot.cc multibody/world.cc multibody/jacobian.cc
   PUBLIC_DEPS graspsim::geometry)
 graspsim_add_layer(io
   SOURCES io/mesh_reader_registry.cc io/off_reader.cc io/assimp_reader.cc
