@@ -24,11 +24,14 @@ graspsim_add_layer(collision
   PRIVATE_DEPS fcl)
 
 find_package(Qhull 8 REQUIRED)
+# COIN-OR Clp (grasp force optimisation, docs/adr/0006): Debian ships pkg-config files only.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(Clp REQUIRED IMPORTED_TARGET clp)
 graspsim_add_layer(grasp
   SOURCES grasp/contact_wrenches.cc grasp/object_grasp.cc grasp/wrench_space.cc
-          grasp/grasp_quality.cc grasp/convex_hull.cc grasp/grasp_map.cc
+          grasp/grasp_quality.cc grasp/convex_hull.cc grasp/grasp_map.cc grasp/grasp_forces.cc
   PUBLIC_DEPS graspsim::collision
-  PRIVATE_DEPS Qhull::qhullcpp)
+  PRIVATE_DEPS Qhull::qhullcpp PkgConfig::Clp)
 
 find_package(Threads REQUIRED)
 graspsim_add_layer(motion
