@@ -30,6 +30,7 @@ pkg_check_modules(Clp REQUIRED IMPORTED_TARGET clp)
 graspsim_add_layer(grasp
   SOURCES grasp/contact_wrenches.cc grasp/object_grasp.cc grasp/wrench_space.cc
           grasp/grasp_quality.cc grasp/convex_hull.cc grasp/grasp_map.cc grasp/grasp_forces.cc
+          grasp/manipulability.cc
   PUBLIC_DEPS graspsim::collision
   PRIVATE_DEPS Qhull::qhullcpp PkgConfig::Clp)
 
