@@ -46,6 +46,7 @@ GraspTrialResult RunGraspTrial(const Scene& scene, int hand, int object, const H
     result.ok = result.error.empty();
     result.dof_values = state->world.robots[hand].dof_values;
     result.joint_values = multibody::CalcJointValues(model, state->world.robots[hand]);
+    result.breakaway = state->world.robots[hand].breakaway;
     result.X_WPalm = state->world.X_WRobot[hand];
     if (result.ok && options.evaluate_quality) {
       const auto t = std::chrono::steady_clock::now();

@@ -45,7 +45,9 @@ struct GraspTrialResult {
   /// uses); their mates on the hand's links follow from MateOf.
   std::vector<collision::Contact> object_contacts;
   std::vector<double> dof_values;
-  std::vector<std::vector<double>> joint_values;                    ///< [chain][joint]
+  std::vector<std::vector<double>> joint_values;  ///< [chain][joint]
+  /// Per DOF, which breakaway joints slipped and where (the hand's state beside dof_values).
+  std::vector<multibody::BreakawayState> breakaway;
   math::RigidTransform X_WPalm = math::RigidTransform::Identity();  ///< after the approach
   std::optional<grasp::GraspQuality> quality;                       ///< as the quality hook set it
   double approach_ms = 0, autograsp_ms = 0, quality_ms = 0, total_ms = 0;
