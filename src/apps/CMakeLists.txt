@@ -10,6 +10,7 @@ add_executable(graspsim-cli
   poses_file.cc
   grasp_command.cc
   grasp_output.cc
+  grasp_forces_report.cc
   grasp_setup.cc
   trial_json.cc
   trial_quality.cc

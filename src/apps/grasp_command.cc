@@ -1,5 +1,8 @@
 #include "grasp_command.h"
 
+#include <optional>
+
+#include "grasp_forces_report.h"
 #include "grasp_output.h"
 #include "grasp_setup.h"
 #include "json_values.h"
@@ -21,6 +24,10 @@ CLI::App* AddGraspCommand(CLI::App& app, GraspCommandOptions* options) {
                       "Set the material of every body of the hand (palm and links)");
   command->add_option("--contact-threshold", options->contact_threshold_mm,
                       "Bodies closer than MM millimetres touch (default: the world's, 0.1)");
+  command->add_flag("--forces", options->forces,
+                    "After the grasp, optimise the contact forces that hold the object's weight "
+                    "(smallest largest normal force, within the DOF effort limits) and report "
+                    "them, the DOF torques and the grasp's manipulability");
   command->add_flag("--json", options->json,
                     "Print one JSON object in SI units (m, rad) instead of a summary");
   command->add_option("--models-root", options->models_root, "Folder holding models/")
@@ -54,8 +61,16 @@ void RunGraspCommand(const GraspCommandOptions& options, std::ostream& out) {
   const motion::GraspTrialResult result =
       motion::RunGraspTrial(setup.scene, setup.hand, setup.object, start, trial_options, &state);
 
-  GraspRun run{options.file, setup, trial_options, start,
-               MakeTrialReport(setup.scene, setup.hand, trial_options, result)};
+  std::optional<ForcesReport> forces;
+  if (options.forces && result.ok)
+    forces = MakeForcesReport(setup.scene, setup.hand, setup.object, result);
+  GraspRun run{options.file,
+               setup,
+               trial_options,
+               start,
+               MakeTrialReport(setup.scene, setup.hand, trial_options, result),
+               forces ? &*forces : nullptr,
+               options.forces};
   out << (options.json ? DumpDocument(GraspJson(run)) : GraspText(run)) << std::flush;
 }
 

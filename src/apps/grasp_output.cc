@@ -55,22 +55,25 @@ Json GraspJson(const GraspRun& run) {
   const motion::GraspTrialResult& result = *run.report.result;
   Json contacts = Json::array();
   for (const auto& entry : run.report.contacts) contacts.push_back(ContactJson(entry));
-  return {{"file", run.file},
-          {"hand", Hand(run).name},
-          {"object", ObjectName(run)},
-          {"approach_distance", run.options.approach_distance},
-          {"contact_threshold", run.setup.scene.contact_threshold()},
-          {"ok", result.ok},
-          {"error", ErrorJson(result)},
-          {"approach", StatusJson(run.report.approach)},
-          {"autograsp", StatusJson(run.report.autograsp)},
-          {"palm_pose", PoseJson(result.X_WPalm)},
-          {"dofs", result.dof_values},
-          {"joints", JointsJson(result)},
-          {"contacts", contacts},
-          {"contacts_per_link", ContactsPerLinkJson(run.report)},
-          {"quality", TrialQualityJson(result)},
-          {"time_ms", TimesJson(result)}};
+  Json document = {{"file", run.file},
+                   {"hand", Hand(run).name},
+                   {"object", ObjectName(run)},
+                   {"approach_distance", run.options.approach_distance},
+                   {"contact_threshold", run.setup.scene.contact_threshold()},
+                   {"ok", result.ok},
+                   {"error", ErrorJson(result)},
+                   {"approach", StatusJson(run.report.approach)},
+                   {"autograsp", StatusJson(run.report.autograsp)},
+                   {"palm_pose", PoseJson(result.X_WPalm)},
+                   {"dofs", result.dof_values},
+                   {"joints", JointsJson(result)},
+                   {"contacts", contacts},
+                   {"contacts_per_link", ContactsPerLinkJson(run.report)},
+                   {"quality", TrialQualityJson(result)},
+                   {"time_ms", TimesJson(result)}};
+  // Only with --forces: null when the trial failed (nothing to optimise).
+  if (run.forces_asked) document["forces"] = run.forces ? ForcesJson(*run.forces) : Json(nullptr);
+  return document;
 }
 
 std::string GraspText(const GraspRun& run) {
@@ -102,6 +105,7 @@ std::string GraspText(const GraspRun& run) {
   text += "  time: approach " + Number(result.approach_ms) + " ms, auto-grasp " +
           Number(result.autograsp_ms) + " ms, quality " + Number(result.quality_ms) +
           " ms, total " + Number(result.total_ms) + " ms\n";
+  if (run.forces) text += ForcesText(*run.forces);
   if (!run.report.contacts.empty())
     text += Count(run.report.contacts.size(), "contact", "contacts") + " on " + object +
             " (normals into the " + object + "):\n";

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "grasp_forces_report.h"
 #include "grasp_setup.h"
 #include "json_values.h"
 #include "trial_report.h"
@@ -17,6 +18,8 @@ struct GraspRun {
   const motion::GraspTrialOptions& options;
   const motion::HandPose& start;
   TrialReport report;
+  const ForcesReport* forces = nullptr;  ///< with --forces, when the trial succeeded
+  bool forces_asked = false;
 };
 
 Json GraspJson(const GraspRun& run);
