@@ -170,8 +170,12 @@ GraspForces OptimiseGraspForces(const GraspKinematics& grasp, const ObjectWrench
   if (answer.status == 1 && !limited.empty()) {
     // Tell a load the cones cannot hold from one the motors cannot.
     const LpAnswer unlimited = solve(false);
-    out.status = unlimited.status == 1 ? GraspForceStatus::kConesCannotBalance
-                                       : GraspForceStatus::kEffortLimits;
+    if (unlimited.status == 1)
+      out.status = GraspForceStatus::kConesCannotBalance;
+    else if (unlimited.status == 0)
+      out.status = GraspForceStatus::kEffortLimits;
+    else
+      answer.status = unlimited.status;  // reported as the solver's failure below
   } else if (answer.status == 1) {
     out.status = GraspForceStatus::kConesCannotBalance;
   } else if (answer.status == 0) {

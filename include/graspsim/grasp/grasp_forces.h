@@ -4,7 +4,6 @@
 // torques that produce them. A linear program, solved with COIN-OR Clp.
 #pragma once
 
-#include <optional>
 #include <string>
 #include <vector>
 

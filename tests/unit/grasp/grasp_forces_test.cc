@@ -101,6 +101,24 @@ TEST(GraspForces, EffortLimitOfACoupledGripperBinds) {
             GraspForceStatus::kOptimal);
 }
 
+// A slippery pinch (µ = 0.01) needs N = W / (2µ) ≈ 196 N per finger: beyond a 10 N gripper, so
+// the effort limits are the reason; with µ = 0 no force at all would do, and the cones are.
+TEST(GraspForces, TheReasonTellsSlipperyFromFrictionless) {
+  const double W = kMass * kStandardGravity;
+  const auto slippery = testing::MakePinch(kHalfWidth, 0.01, true, 10);
+  const auto out = OptimiseGraspForces(slippery.kinematics, WeightWrench(kMass), {10});
+  EXPECT_EQ(out.status, GraspForceStatus::kEffortLimits);
+  GraspForceOptions unlimited;
+  unlimited.effort_limits = false;
+  const auto free = OptimiseGraspForces(slippery.kinematics, WeightWrench(kMass), {10}, unlimited);
+  ASSERT_EQ(free.status, GraspForceStatus::kOptimal);
+  EXPECT_NEAR(free.max_normal_force, W / (2 * 0.01), 1e-9 * W / 0.01);
+  EXPECT_NEAR(free.dof_torques(0), W / 0.01, 1e-8 * W / 0.01);
+  const auto frictionless = testing::MakePinch(kHalfWidth, 0.0, true, 10);
+  EXPECT_EQ(OptimiseGraspForces(frictionless.kinematics, WeightWrench(kMass), {10}).status,
+            GraspForceStatus::kConesCannotBalance);
+}
+
 TEST(GraspForces, NoContactsAndBadInput) {
   const auto pinch = testing::MakePinch(kHalfWidth, 0.5, false);
   GraspKinematics empty;
