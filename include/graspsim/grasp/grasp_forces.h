@@ -33,8 +33,10 @@ const char* ToString(GraspForceStatus status);
 
 struct GraspForceOptions {
   int cone_edges = 8;  ///< m ≥ 3: each cone is the pyramid of edges n + µ(cos θk x + sin θk y)
-  /// Whether |τ_d| ≤ max_effort binds. A DOF with max_effort 0 is unlimited: the robot files
-  /// use 0 where the effort is unknown (§1.4), and a zero bound would forbid any grip.
+  /// Whether |τ_d| ≤ max_effort binds. A DOF with max_effort 0 is unlimited: 0 is the value of
+  /// a DofModel nobody set (every robot file of ours and GraspIt!'s gives a positive
+  /// `<maxEffort>`, §1.4), and a motor that may exert no torque at all would only make every
+  /// grasp it takes part in infeasible.
   bool effort_limits = true;
 };
 
