@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "graspsim/common/error.h"
+#include "graspsim/grasp/grasp_map.h"
 #include "pinch_grasp.h"
 
 namespace graspsim::grasp {
@@ -52,6 +53,56 @@ TEST(Manipulability, FullyActuatedTripodByHand) {
   EXPECT_LT((out.singular_values - expected).norm(), 1e-9 * expected.norm());
   // Doubling every DOF's gearing doubles each object speed: index × 2⁶.
   EXPECT_NEAR(CalcManipulability(t.G, 2 * t.J_h).index, 64 * out.index, 1e-9 * 64 * out.index);
+}
+
+// The same tripod held by a real hand model: three fingers of three prismatic DH joints whose
+// axes are z, −y and x (α = π/2 twists, θ = π/2 on the middle joint), one DOF per joint, the
+// fingertips on the contacts. Orthonormal slide axes make J_h J_hᵀ = I again, so the index
+// through CalcGraspKinematics must be the hand-calculated 2 / (27 ρ³).
+TEST(Manipulability, TripodOfCartesianFingersThroughTheHandJacobian) {
+  const double rho = 0.04;
+  multibody::RobotModel hand;
+  hand.name = "tripod";
+  hand.class_name = "Hand";
+  std::vector<HandContact> contacts;
+  for (int i = 0; i < 3; ++i) {
+    const double a = 2 * M_PI * i / 3;
+    const math::Vector3 r(rho * std::cos(a), rho * std::sin(a), 0);
+    multibody::ChainModel chain;
+    chain.X_PalmBase = math::MakeTranslation(r);
+    for (int j = 0; j < 3; ++j) {
+      multibody::JointModel joint;
+      joint.type = multibody::JointType::kPrismatic;
+      joint.alpha = j < 2 ? M_PI / 2 : 0;
+      joint.theta = j == 1 ? M_PI / 2 : 0;
+      joint.dof = 3 * i + j;
+      joint.min_value = -0.01;
+      joint.max_value = 0.01;
+      chain.joints.push_back(joint);
+      multibody::DofModel dof;
+      dof.prismatic = true;
+      dof.joints = {{i, j}};
+      dof.static_ratios = {1};
+      hand.dofs.push_back(dof);
+    }
+    chain.links.resize(1);
+    chain.links[0].last_joint = 2;
+    hand.chains.push_back(chain);
+    collision::Contact c;
+    c.p_W = r;
+    c.nhat_W = -r.normalized();
+    c.X_WC = collision::CalcContactFrame(c.p_W, c.nhat_W, math::RigidTransform::Identity());
+    c.mu_static = 0.5;
+    contacts.push_back({c, {i, 0}});
+  }
+  const auto state = multibody::MakeDefaultState(hand);
+  multibody::RobotPoses poses;
+  multibody::CalcRobotPoses(hand, state, math::RigidTransform::Identity(), &poses);
+  const auto g = CalcGraspKinematics(contacts, hand, state, poses, math::Vector3::Zero());
+  EXPECT_TRUE((g.J_h * g.J_h.transpose()).isIdentity(1e-12));
+  const auto out = CalcManipulability(g.G, g.J_h);
+  EXPECT_TRUE(out.fully_actuated);
+  EXPECT_NEAR(out.index, 2 / (27 * rho * rho * rho), 1e-9 * out.index);
 }
 
 TEST(Manipulability, RedundantDofsLeaveTheEllipsoidAndUnderactuationZeroesIt) {
