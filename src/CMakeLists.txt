@@ -5,7 +5,7 @@ graspsim_add_layer(geometry
           geometry/internal_mesh_checks.cc
   PUBLIC_DEPS graspsim::math)
 graspsim_add_layer(multibody
-  SOURCES multibody/material.cc multibody/robot.cc multibody/world.cc
+  SOURCES multibody/material.cc multibody/robot.cc multibody/world.cc multibody/jacobian.cc
   PUBLIC_DEPS graspsim::geometry)
 graspsim_add_layer(io
   SOURCES io/mesh_reader_registry.cc io/off_reader.cc io/assimp_reader.cc
@@ -24,16 +24,20 @@ graspsim_add_layer(collision
   PRIVATE_DEPS fcl)
 
 find_package(Qhull 8 REQUIRED)
+# COIN-OR Clp (grasp force optimisation, docs/adr/0006): Debian ships pkg-config files only.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(Clp REQUIRED IMPORTED_TARGET clp)
 graspsim_add_layer(grasp
   SOURCES grasp/contact_wrenches.cc grasp/object_grasp.cc grasp/wrench_space.cc
-          grasp/grasp_quality.cc grasp/convex_hull.cc
+          grasp/grasp_quality.cc grasp/convex_hull.cc grasp/grasp_map.cc grasp/grasp_forces.cc
+          grasp/manipulability.cc
   PUBLIC_DEPS graspsim::collision
-  PRIVATE_DEPS Qhull::qhullcpp)
+  PRIVATE_DEPS Qhull::qhullcpp PkgConfig::Clp)
 
 find_package(Threads REQUIRED)
 graspsim_add_layer(motion
   SOURCES motion/scene.cc motion/advancement.cc motion/body_motion.cc motion/dof_motion.cc
-          motion/grasp_trial.cc
+          motion/grasp_trial.cc motion/trial_grasp_kinematics.cc
   PUBLIC_DEPS graspsim::grasp
   PRIVATE_DEPS Threads::Threads)
 
