@@ -38,7 +38,7 @@ struct MotionResult {
 struct MotionOptions {
   /// Distance bounds may be this much (relatively) below the truth: larger prunes more of the
   /// hierarchies per query but takes more, shorter steps.
-  double relative_error = 0.25;
+  double relative_error = 1.0;
   int max_steps = 20000;
   int friction_edges = 8;
 };
