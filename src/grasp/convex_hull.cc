@@ -45,8 +45,11 @@ int CalcAffineDimension(const std::vector<Wrench>& points) {
           .eigenvalues();
   const double largest = variances.maxCoeff();
   if (!(largest > 0)) return 0;
-  // Variances are squared lengths: 1e-20 of the largest is a thickness of 1e-10 of the extent.
-  return static_cast<int>((variances.array() > 1e-20 * largest).count());
+  // Variances are squared lengths: 1e-14 of the largest is a thickness of 1e-7 of the extent.
+  // The eigen solver itself is only accurate to about 1e-16 of the largest eigenvalue, so an
+  // exactly flat set (an antipodal pinch has no torque about its axis) shows a variance of that
+  // order: a smaller threshold would count it as a dimension and hull it joggled, thin.
+  return static_cast<int>((variances.array() > 1e-14 * largest).count());
 }
 
 namespace {
