@@ -28,7 +28,7 @@ graspsim_add_layer(grasp
   SOURCES grasp/contact_wrenches.cc grasp/object_grasp.cc grasp/wrench_space.cc
           grasp/grasp_quality.cc grasp/convex_hull.cc
           grasp/wrench_projection.cc grasp/halfspace_intersection.cc grasp/chebyshev_centre.cc
-          grasp/task_wrench_space.cc
+          grasp/task_wrench_space.cc grasp/friction_ellipsoid.cc grasp/soft_finger.cc
   PUBLIC_DEPS graspsim::collision
   PRIVATE_DEPS Qhull::qhullcpp)
 

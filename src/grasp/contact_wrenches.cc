@@ -4,6 +4,7 @@
 #include <string>
 
 #include "graspsim/common/error.h"
+#include "graspsim/grasp/friction_ellipsoid.h"
 
 namespace graspsim::grasp {
 namespace {
@@ -29,14 +30,26 @@ ContactWrenches CalcContactWrenches(const GraspContact& contact,
                                     const math::Vector3& p_FTorqueOrigin, double max_radius,
                                     int cone_edges) {
   const math::Vector3 lever = contact.p_F - p_FTorqueOrigin;
-  auto wrench_of = [&](const math::Vector3& force) {
+  auto wrench_of = [&](const math::Vector3& force, double torsion = 0) {
     Wrench w;
-    w << force, lever.cross(force) / max_radius;
+    w << force, (lever.cross(force) + torsion * contact.nhat_F) / max_radius;
     return w;
   };
   if (contact.mu == 0) return {wrench_of(contact.nhat_F)};
   const math::Matrix3 R_FC = contact.R_FC ? *contact.R_FC : CalcContactAxes(contact.nhat_F);
   ContactWrenches wrenches;
+  if (contact.torsion > 0) {
+    // Sampled on the unit sphere and scaled, not with the semi-axes as §5.5's eccentricities:
+    // that radial projection mixes a force ratio with a length, so its directions would depend
+    // on the length unit (docs/compatibility.md).
+    for (const Eigen::Vector3d& edge :
+         SampleFrictionEllipsoid(SoftFingerLatitudes(), Eigen::Vector3d::Ones())) {
+      const math::Vector3 force =
+          contact.nhat_F + contact.mu * (edge.x() * R_FC.col(0) + edge.y() * R_FC.col(1));
+      wrenches.push_back(wrench_of(force, contact.torsion * edge.z()));
+    }
+    return wrenches;
+  }
   wrenches.reserve(cone_edges);
   for (int k = 0; k < cone_edges; ++k) {
     const double theta = 2 * M_PI * k / cone_edges;
@@ -61,6 +74,10 @@ std::vector<ContactWrenches> CalcGraspWrenches(const GraspContacts& grasp, int c
       throw InputError(which + ": the normal must be a unit vector");
     if (!(contact.mu >= 0) || !std::isfinite(contact.mu))
       throw InputError(which + ": the friction coefficient must be >= 0 and finite");
+    if (!(contact.torsion >= 0) || !std::isfinite(contact.torsion))
+      throw InputError(which + ": the torsional friction limit must be >= 0 and finite");
+    if (contact.torsion > 0 && contact.mu == 0)
+      throw InputError(which + ": a torsional friction limit needs a friction coefficient > 0");
     if (!contact.p_F.allFinite()) throw InputError(which + ": the position must be finite");
     wrenches.push_back(
         CalcContactWrenches(contact, grasp.p_FTorqueOrigin, grasp.max_radius, cone_edges));

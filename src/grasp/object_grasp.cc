@@ -1,5 +1,7 @@
 #include "graspsim/grasp/object_grasp.h"
 
+#include <string>
+
 #include "graspsim/common/error.h"
 
 namespace graspsim::grasp {
@@ -24,6 +26,30 @@ GraspContacts ObjectGraspFromContacts(const std::vector<collision::Contact>& con
     // The contact's own frame turns with the object, so it is fixed in B (§5.3).
     entry.R_FC = R_BW * contact.X_WC.linear();
     grasp.contacts.push_back(entry);
+  }
+  return grasp;
+}
+
+GraspContacts ObjectGraspFromContacts(const std::vector<collision::Contact>& contacts,
+                                      const multibody::BodyModel& object,
+                                      const math::RigidTransform& X_WB,
+                                      const std::vector<TouchingBody>& fingers,
+                                      const SoftFingerOptions& options) {
+  if (fingers.size() != contacts.size())
+    throw InputError("soft fingers: " + std::to_string(contacts.size()) + " contacts but " +
+                     std::to_string(fingers.size()) + " touching bodies");
+  GraspContacts grasp = ObjectGraspFromContacts(contacts, object, X_WB);
+  const SoftFingerSurface object_surface{object.mesh.get(), X_WB, object.youngs_modulus};
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const TouchingBody& finger = fingers[i];
+    if (!finger.body)
+      throw InputError("soft fingers: contact " + std::to_string(i) + " has no body");
+    const SoftFingerSurface finger_surface{finger.body->mesh.get(), finger.X_WB,
+                                           finger.body->youngs_modulus};
+    // The limit is a length: metres, like the object frame's positions.
+    grasp.contacts[i].torsion =
+        CalcSoftFingerTorsion(contacts[i].p_W, contacts[i].p_other_W, contacts[i].nhat_W,
+                              contacts[i].mu_static, object_surface, finger_surface, options);
   }
   return grasp;
 }

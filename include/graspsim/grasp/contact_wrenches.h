@@ -27,6 +27,10 @@ struct GraspContact {
   /// Tangent axes of the contact frame: columns x, y, z with z = nhat. None: the rule of §5.3
   /// from F's x axis (CalcContactAxes).
   std::optional<math::Matrix3> R_FC;
+  /// Soft finger (§5.6) when > 0: the largest torsional friction torque about the normal per
+  /// unit normal force, a length in the unit of p_F (see soft_finger.h for where it comes from).
+  /// It needs µ > 0: torsional friction is friction.
+  double torsion = 0;
 };
 
 /// Contacts plus the torque reference of the object they touch.
@@ -43,6 +47,10 @@ math::Matrix3 CalcContactAxes(const math::Vector3& nhat_F);
 /// Wrenches of one contact with a pyramid of `cone_edges` (≥ 1) edges f_k = nhat + µ(cos θk x +
 /// sin θk y), θk = 2πk/m, each w_k = [f_k; (p − origin) × f_k / max_radius]. A frictionless
 /// contact (µ = 0) has one wrench, its normal force: the m edges would all coincide.
+/// A soft finger (torsion > 0) ignores `cone_edges`: its 20 edges (u, v, s) sample the unit
+/// sphere at SoftFingerLatitudes and scale to the friction ellipsoid with semi-axes (µ, µ,
+/// torsion): f = nhat + µ(u x + v y), torque (p − origin) × f + torsion · s · nhat, over
+/// max_radius.
 ContactWrenches CalcContactWrenches(const GraspContact& contact,
                                     const math::Vector3& p_FTorqueOrigin, double max_radius,
                                     int cone_edges);

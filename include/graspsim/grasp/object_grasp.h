@@ -8,6 +8,7 @@
 
 #include "graspsim/collision/contacts.h"
 #include "graspsim/grasp/contact_wrenches.h"
+#include "graspsim/grasp/soft_finger.h"
 #include "graspsim/multibody/body.h"
 
 namespace graspsim::grasp {
@@ -17,5 +18,21 @@ namespace graspsim::grasp {
 GraspContacts ObjectGraspFromContacts(const std::vector<collision::Contact>& contacts,
                                       const multibody::BodyModel& object,
                                       const math::RigidTransform& X_WB);
+
+/// A body touching the object (a finger link), placed where it was when the contacts were found.
+struct TouchingBody {
+  const multibody::BodyModel* body = nullptr;
+  math::RigidTransform X_WB = math::RigidTransform::Identity();
+};
+
+/// ObjectGraspFromContacts with soft fingers (§5.6): contact i, touched by fingers[i], gets the
+/// torsional friction limit CalcSoftFingerTorsion computes from the object's and the finger's
+/// meshes and moduli (frictionless contacts stay point contacts). Throws InputError when the
+/// counts differ or a body has no mesh.
+GraspContacts ObjectGraspFromContacts(const std::vector<collision::Contact>& contacts,
+                                      const multibody::BodyModel& object,
+                                      const math::RigidTransform& X_WB,
+                                      const std::vector<TouchingBody>& fingers,
+                                      const SoftFingerOptions& options);
 
 }  // namespace graspsim::grasp
