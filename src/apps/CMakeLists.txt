@@ -15,6 +15,7 @@ add_executable(graspsim-cli
   trial_quality.cc
   quality_command.cc
   quality_json.cc
+  projection_output.cc
   contacts_file.cc
   json_input.cc
   trial_report.cc

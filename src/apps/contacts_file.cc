@@ -47,8 +47,9 @@ class ContactsReader {
       Fail(element, "must be an object with \"position\", \"normal\" and \"mu\", not " +
                         std::string(entry.type_name()));
     for (const auto& [key, value] : entry.items())
-      if (key != "position" && key != "normal" && key != "mu")
-        Fail(element, "unknown member \"" + key + "\" (a contact has position, normal, mu)");
+      if (key != "position" && key != "normal" && key != "mu" && key != "torsion")
+        Fail(element,
+             "unknown member \"" + key + "\" (a contact has position, normal, mu, torsion)");
     grasp::GraspContact contact;
     contact.p_F = Vector(Member(entry, "position", element), element + ".position");
     const math::Vector3 normal = Vector(Member(entry, "normal", element), element + ".normal");
@@ -57,6 +58,49 @@ class ContactsReader {
     contact.mu = Number(Member(entry, "mu", element), element + ".mu");
     if (contact.mu < 0) Fail(element + ".mu", "must be >= 0 (a friction coefficient)");
     return contact;
+  }
+
+  /// A contact's "torsion", 0 when it has none.
+  double Torsion(const json& entry, size_t index, double mu) const {
+    if (!entry.contains("torsion")) return 0;
+    const std::string element = "contacts[" + std::to_string(index) + "].torsion";
+    const double torsion = Number(entry.at("torsion"), element);
+    if (torsion < 0) Fail(element, "must be >= 0 (a torsional friction limit, a length)");
+    if (torsion > 0 && mu == 0)
+      Fail(element, "needs a friction coefficient mu > 0: torsional friction is friction");
+    return torsion;
+  }
+
+  grasp::Wrench SixNumbers(const json& value, const std::string& element) const {
+    if (!value.is_array() || value.size() != 6) Fail(element, "must be an array of 6 numbers");
+    grasp::Wrench w;
+    for (int i = 0; i < 6; ++i) w[i] = Number(value[i], element + "[" + std::to_string(i) + "]");
+    return w;
+  }
+
+  grasp::TaskWrenchPoints TaskWrenches(const json& value) const {
+    if (!value.is_array() || value.empty())
+      Fail("task_wrenches", "must be a non-empty array of wrenches [fx, fy, fz, tx, ty, tz]");
+    grasp::TaskWrenchPoints tws;
+    for (size_t i = 0; i < value.size(); ++i)
+      tws.wrenches.push_back(SixNumbers(value[i], "task_wrenches[" + std::to_string(i) + "]"));
+    return tws;
+  }
+
+  grasp::TaskWrenchEllipsoid TaskEllipsoid(const json& value) const {
+    if (!value.is_object()) Fail("task_ellipsoid", "must be an object {\"centre\", \"matrix\"}");
+    for (const auto& [key, member] : value.items())
+      if (key != "centre" && key != "matrix")
+        Fail("task_ellipsoid", "unknown member \"" + key + "\" (expected centre, matrix)");
+    grasp::TaskWrenchEllipsoid tws;
+    if (value.contains("centre"))
+      tws.centre = SixNumbers(value.at("centre"), "task_ellipsoid.centre");
+    const json& matrix = Member(value, "matrix", "task_ellipsoid");
+    if (!matrix.is_array() || matrix.size() != 6)
+      Fail("task_ellipsoid.matrix", "must be 6 rows of 6 numbers");
+    for (int r = 0; r < 6; ++r)
+      tws.A.row(r) = SixNumbers(matrix[r], "task_ellipsoid.matrix[" + std::to_string(r) + "]");
+    return tws;
   }
 
  private:
@@ -72,16 +116,20 @@ ContactsFile ReadContactsFile(const std::filesystem::path& file) {
     reader.Fail("", "must hold a JSON object {\"contacts\": [...], ...}, not " +
                         std::string(document.type_name()));
   for (const auto& [key, value] : document.items())
-    if (key != "contacts" && key != "torque_origin" && key != "max_radius" && key != "cone_edges")
+    if (key != "contacts" && key != "torque_origin" && key != "max_radius" && key != "cone_edges" &&
+        key != "task_wrenches" && key != "task_ellipsoid")
       reader.Fail("", "unknown member \"" + key +
-                          "\" (expected contacts, torque_origin, max_radius, cone_edges)");
+                          "\" (expected contacts, torque_origin, max_radius, cone_edges, "
+                          "task_wrenches, task_ellipsoid)");
   ContactsFile result;
   const json& contacts = reader.Member(document, "contacts", "");
   if (!contacts.is_array())
     reader.Fail("contacts",
                 "must be an array of contacts, not " + std::string(contacts.type_name()));
-  for (size_t i = 0; i < contacts.size(); ++i)
+  for (size_t i = 0; i < contacts.size(); ++i) {
     result.grasp.contacts.push_back(reader.Contact(contacts[i], i));
+    result.torsions.push_back(reader.Torsion(contacts[i], i, result.grasp.contacts.back().mu));
+  }
   result.grasp.p_FTorqueOrigin =
       reader.Vector(reader.Member(document, "torque_origin", ""), "torque_origin");
   result.grasp.max_radius = reader.Number(reader.Member(document, "max_radius", ""), "max_radius");
@@ -95,6 +143,10 @@ ContactsFile ReadContactsFile(const std::filesystem::path& file) {
       reader.Fail("cone_edges", "must be a whole number from 1 to 100");
     result.cone_edges = edges.get<int>();
   }
+  if (document.contains("task_wrenches"))
+    result.task_wrenches = reader.TaskWrenches(document.at("task_wrenches"));
+  if (document.contains("task_ellipsoid"))
+    result.task_ellipsoid = reader.TaskEllipsoid(document.at("task_ellipsoid"));
   return result;
 }
 

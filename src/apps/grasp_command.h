@@ -17,6 +17,7 @@ struct GraspCommandOptions {
   std::string material;  ///< empty: the materials of the robot file
   std::optional<double> contact_threshold_mm;
   bool json = false;
+  bool soft_fingers = false;  ///< soft-finger contacts with torsion from the meshes (§5.6)
 };
 
 /// Declares `grasp WORLD [--hand NAME] [--approach MM] [--material NAME] [--contact-threshold MM]

@@ -70,6 +70,7 @@ Json GraspJson(const GraspRun& run) {
           {"contacts", contacts},
           {"contacts_per_link", ContactsPerLinkJson(run.report)},
           {"quality", TrialQualityJson(result)},
+          {"soft_fingers", run.soft_fingers},
           {"time_ms", TimesJson(result)}};
 }
 
@@ -96,9 +97,12 @@ std::string GraspText(const GraspRun& run) {
   text += "  palm " +
           Pose(result.X_WPalm.translation(), math::CanonicalQuaternion(result.X_WPalm)) + "\n";
   text += "  DOFs: " + DofValuesText(hand, result.dof_values) + "\n";
-  text += "  quality (L1, " + std::to_string(kTrialConeEdges) + " cone edges): " +
-          (result.quality ? QualityText(*result.quality) : "not computed (the trial failed)") +
-          "\n";
+  text +=
+      "  quality (L1, " +
+      (run.soft_fingers ? std::string("soft fingers, 20 ellipsoid edges")
+                        : std::to_string(kTrialConeEdges) + " cone edges") +
+      "): " + (result.quality ? QualityText(*result.quality) : "not computed (the trial failed)") +
+      "\n";
   text += "  time: approach " + Number(result.approach_ms) + " ms, auto-grasp " +
           Number(result.autograsp_ms) + " ms, quality " + Number(result.quality_ms) +
           " ms, total " + Number(result.total_ms) + " ms\n";

@@ -17,6 +17,7 @@ struct GraspRun {
   const motion::GraspTrialOptions& options;
   const motion::HandPose& start;
   TrialReport report;
+  bool soft_fingers = false;  ///< quality with soft-finger contacts (--soft-fingers)
 };
 
 Json GraspJson(const GraspRun& run);

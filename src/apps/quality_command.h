@@ -14,9 +14,13 @@ struct QualityCommandOptions {
   std::string gws = "L1";         ///< "L1" or "Linf"
   std::optional<int> cone_edges;  ///< none: the file's, else 8
   bool json = false;
+  bool soft_fingers = false;  ///< use the contacts' "torsion" (soft fingers, §5.6)
+  std::string projection;     ///< "force" or "torque"; empty: none unless `fix`
+  std::string fix;            ///< "tx=0,ty=0,tz=0": a 3-D slice fixing these coordinates
 };
 
-/// Declares `quality CONTACTS.json [--gws L1|Linf] [--edges M] [--json]` on `app`.
+/// Declares `quality CONTACTS.json [--gws L1|Linf] [--edges M] [--soft-fingers]
+/// [--projection force|torque | --fix c=v,c=v,c=v] [--json]` on `app`.
 CLI::App* AddQualityCommand(CLI::App& app, QualityCommandOptions* options);
 
 /// Evaluates the grasp and writes the report to `out`. Throws InputError for a bad file or an

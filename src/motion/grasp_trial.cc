@@ -47,6 +47,7 @@ GraspTrialResult RunGraspTrial(const Scene& scene, int hand, int object, const H
     result.dof_values = state->world.robots[hand].dof_values;
     result.joint_values = multibody::CalcJointValues(model, state->world.robots[hand]);
     result.X_WPalm = state->world.X_WRobot[hand];
+    result.X_WCollisionBody = state->X_WBody;
     if (result.ok && options.evaluate_quality) {
       const auto t = std::chrono::steady_clock::now();
       options.evaluate_quality(scene, &result);

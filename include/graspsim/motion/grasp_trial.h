@@ -47,7 +47,10 @@ struct GraspTrialResult {
   std::vector<double> dof_values;
   std::vector<std::vector<double>> joint_values;                    ///< [chain][joint]
   math::RigidTransform X_WPalm = math::RigidTransform::Identity();  ///< after the approach
-  std::optional<grasp::GraspQuality> quality;                       ///< as the quality hook set it
+  /// Where every collision body ended up (indexed like the CollisionModel): the fingers'
+  /// poses that soft-finger analysis fits their surfaces at.
+  std::vector<math::RigidTransform> X_WCollisionBody;
+  std::optional<grasp::GraspQuality> quality;  ///< as the quality hook set it
   double approach_ms = 0, autograsp_ms = 0, quality_ms = 0, total_ms = 0;
   int distance_queries = 0;
 };
