@@ -28,6 +28,9 @@ CLI::App* AddGraspCommand(CLI::App& app, GraspCommandOptions* options) {
                     "After the grasp, optimise the contact forces that hold the object's weight "
                     "(smallest largest normal force, within the DOF effort limits) and report "
                     "them, the DOF torques and the grasp's manipulability");
+  command->add_flag("--soft-fingers", options->soft_fingers,
+                    "Grade the grasp with soft-finger contacts: torsional friction from the "
+                    "curvature of the object and finger meshes (5 N, 3 mm rubber layer)");
   command->add_flag("--json", options->json,
                     "Print one JSON object in SI units (m, rad) instead of a summary");
   command->add_option("--models-root", options->models_root, "Folder holding models/")
@@ -50,7 +53,7 @@ void RunGraspCommand(const GraspCommandOptions& options, std::ostream& out) {
   world_options.link_material = options.material;
   world_options.palm_material_option = world_options.link_material_option = "--material";
   const GraspSetup setup = LoadGraspSetup(world_options);
-  trial_options.evaluate_quality = MakeTrialQualityHook(setup.object);
+  trial_options.evaluate_quality = MakeTrialQualityHook(setup.object, options.soft_fingers);
 
   // The hand starts where the world file puts it, with the file's DOF values.
   const auto& initial = setup.scene.initial_state();
@@ -70,7 +73,8 @@ void RunGraspCommand(const GraspCommandOptions& options, std::ostream& out) {
                start,
                MakeTrialReport(setup.scene, setup.hand, trial_options, result),
                forces ? &*forces : nullptr,
-               options.forces};
+               options.forces,
+               options.soft_fingers};
   out << (options.json ? DumpDocument(GraspJson(run)) : GraspText(run)) << std::flush;
 }
 

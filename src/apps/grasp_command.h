@@ -18,6 +18,7 @@ struct GraspCommandOptions {
   std::optional<double> contact_threshold_mm;
   bool json = false;
   bool forces = false;  ///< also optimise the grasp forces and report manipulability
+  bool soft_fingers = false;  ///< soft-finger contacts with torsion from the meshes (§5.6)
 };
 
 /// Declares `grasp WORLD [--hand NAME] [--approach MM] [--material NAME] [--contact-threshold MM]

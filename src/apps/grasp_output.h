@@ -20,6 +20,7 @@ struct GraspRun {
   TrialReport report;
   const ForcesReport* forces = nullptr;  ///< with --forces, when the trial succeeded
   bool forces_asked = false;
+  bool soft_fingers = false;  ///< quality with soft-finger contacts (--soft-fingers)
 };
 
 Json GraspJson(const GraspRun& run);

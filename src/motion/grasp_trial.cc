@@ -48,6 +48,7 @@ GraspTrialResult RunGraspTrial(const Scene& scene, int hand, int object, const H
     result.joint_values = multibody::CalcJointValues(model, state->world.robots[hand]);
     result.breakaway = state->world.robots[hand].breakaway;
     result.X_WPalm = state->world.X_WRobot[hand];
+    result.X_WCollisionBody = state->X_WBody;
     if (result.ok && options.evaluate_quality) {
       const auto t = std::chrono::steady_clock::now();
       options.evaluate_quality(scene, &result);

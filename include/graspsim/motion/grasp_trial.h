@@ -49,7 +49,10 @@ struct GraspTrialResult {
   /// Per DOF, which breakaway joints slipped and where (the hand's state beside dof_values).
   std::vector<multibody::BreakawayState> breakaway;
   math::RigidTransform X_WPalm = math::RigidTransform::Identity();  ///< after the approach
-  std::optional<grasp::GraspQuality> quality;                       ///< as the quality hook set it
+  /// Where every collision body ended up (indexed like the CollisionModel): the fingers'
+  /// poses that soft-finger analysis fits their surfaces at.
+  std::vector<math::RigidTransform> X_WCollisionBody;
+  std::optional<grasp::GraspQuality> quality;  ///< as the quality hook set it
   double approach_ms = 0, autograsp_ms = 0, quality_ms = 0, total_ms = 0;
   int distance_queries = 0;
 };
