@@ -17,7 +17,7 @@ struct GraspCommandOptions {
   std::string material;  ///< empty: the materials of the robot file
   std::optional<double> contact_threshold_mm;
   bool json = false;
-  bool forces = false;  ///< also optimise the grasp forces and report manipulability
+  bool forces = false;        ///< also optimise the grasp forces and report manipulability
   bool soft_fingers = false;  ///< soft-finger contacts with torsion from the meshes (§5.6)
 };
 

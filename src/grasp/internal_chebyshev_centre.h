@@ -1,5 +1,5 @@
 // The deepest point of a 3-D polyhedron given by half-spaces (its Chebyshev centre): the interior
-// point a half-space intersection needs when the origin is not inside (docs/adr/0005).
+// point a half-space intersection needs when the origin is not inside.
 #pragma once
 
 #include <vector>
@@ -23,7 +23,7 @@ struct ChebyshevCentre {
 };
 
 /// Solves max r s.t. nᵢ·x + r ≤ −offsetᵢ (and the box |x_k| ≤ bound, which keeps the problem
-/// bounded) by the simplex method on its dual, which has only four equality rows.
+/// bounded), a linear programme, with COIN-OR Clp.
 ChebyshevCentre CalcChebyshevCentre(const std::vector<HalfSpace3>& half_spaces, double bound);
 
 }  // namespace graspsim::grasp::internal

@@ -48,7 +48,7 @@ struct WrenchProjection {
 /// Each facet n·w + offset ≤ 0 becomes the 3-D half-space n_free·x + offset + n_fixed·c ≤ 0,
 /// scaled to a unit normal; facets with |n_free| ≤ 1e-11 constrain only the fixed values and
 /// either hold (dropped) or make the slice empty. The interior point qhull needs is the origin
-/// when it is well inside, otherwise the slice's Chebyshev centre (docs/adr/0005); a slice
+/// when it is well inside, otherwise the slice's Chebyshev centre (a linear programme); a slice
 /// thinner than 1e-9 in some direction is reported as flat, i.e. empty.
 WrenchProjection ProjectWrenchSpace(const WrenchSpace& space, const WrenchSlice& slice);
 
