@@ -1,7 +1,8 @@
 #include <cctype>
 #include <sstream>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+#include <Eigen/SVD>
 
 #include <libqhullcpp/Qhull.h>
 #include <libqhullcpp/QhullError.h>
@@ -38,15 +39,26 @@ int CalcAffineDimension(const std::vector<Wrench>& points) {
   Wrench mean = Wrench::Zero();
   for (const Wrench& w : points) mean += w;
   mean /= static_cast<double>(points.size());
-  Eigen::Matrix<double, 6, 6> scatter = Eigen::Matrix<double, 6, 6>::Zero();
-  for (const Wrench& w : points) scatter += (w - mean) * (w - mean).transpose();
-  const Wrench variances =
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>>(scatter, Eigen::EigenvaluesOnly)
-          .eigenvalues();
-  const double largest = variances.maxCoeff();
+  Eigen::Matrix<double, Eigen::Dynamic, 6> centred(points.size(), 6);
+  for (std::size_t i = 0; i < points.size(); ++i) centred.row(i) = (points[i] - mean).transpose();
+  // Not the eigenvalues of the scatter matrix: those carry an absolute rounding of 1e-16 of the
+  // largest, so a set flat to rounding (the wrenches of two contacts, exactly 5-D) looked 6-D.
+  // The singular values of the centred points, through a QR that shrinks them to 6 × 6, are
+  // accurate to 1e-16 of the largest, which resolves the 1e-10 thickness asked for.
+  Eigen::Matrix<double, 6, 6> r = Eigen::Matrix<double, 6, 6>::Zero();
+  if (points.size() >= 6) {
+    r = Eigen::HouseholderQR<Eigen::Matrix<double, Eigen::Dynamic, 6>>(centred)
+            .matrixQR()
+            .topRows<6>()
+            .triangularView<Eigen::Upper>();
+  } else {
+    r.topRows(points.size()) = centred;
+  }
+  const Wrench extents = Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>>(r).singularValues();
+  const double largest = extents.maxCoeff();
   if (!(largest > 0)) return 0;
-  // Variances are squared lengths: 1e-20 of the largest is a thickness of 1e-10 of the extent.
-  return static_cast<int>((variances.array() > 1e-20 * largest).count());
+  // Singular values are lengths: the points are thinner than 1e-10 of their extent there.
+  return static_cast<int>((extents.array() > 1e-10 * largest).count());
 }
 
 namespace {
@@ -84,7 +96,8 @@ bool RunQhull(const std::vector<double>& coordinates, bool with_volume, const ch
 
 }  // namespace
 
-ConvexHull6 CalcConvexHull6(const std::vector<Wrench>& points, bool with_volume) {
+ConvexHull6 CalcConvexHull6(const std::vector<Wrench>& points, bool with_volume,
+                            const char* options) {
   ConvexHull6 hull;
   if (with_volume) hull.volume = 0.0;
   // Flat input is the common degenerate grasp; qhull would say so too, but only after printing
@@ -97,7 +110,7 @@ ConvexHull6 CalcConvexHull6(const std::vector<Wrench>& points, bool with_volume)
   std::vector<double> coordinates;
   coordinates.reserve(points.size() * 6);
   for (const Wrench& w : points) coordinates.insert(coordinates.end(), w.data(), w.data() + 6);
-  if (RunQhull(coordinates, with_volume, kQhullOptions, &hull)) return hull;
+  if (RunQhull(coordinates, with_volume, options, &hull)) return hull;
   const std::string first_problem = hull.problem;
   if (RunQhull(coordinates, with_volume, kJoggledQhullOptions, &hull)) {
     hull.problem.clear();

@@ -31,10 +31,13 @@ inline constexpr const char* kQhullOptions = "Qx C-0.0001 Q12";
 inline constexpr const char* kJoggledQhullOptions = "QJ";
 
 /// The dimension of the affine hull of `points` (0 for none or one point): the number of
-/// principal axes of the centred points with a variance above 1e-20 of the largest.
+/// principal axes of the centred points whose extent (singular value) is above 1e-10 of the
+/// largest.
 int CalcAffineDimension(const std::vector<Wrench>& points);
 
 /// The hull of `points` in 6-D; no hull (and `problem` says why) when they span less than 6-D.
-ConvexHull6 CalcConvexHull6(const std::vector<Wrench>& points, bool with_volume);
+/// `options` replace kQhullOptions for the first run (tests use an unmerged hull as reference).
+ConvexHull6 CalcConvexHull6(const std::vector<Wrench>& points, bool with_volume,
+                            const char* options = kQhullOptions);
 
 }  // namespace graspsim::grasp::internal
