@@ -26,7 +26,7 @@ graspsim_add_layer(collision
 find_package(Qhull 8 REQUIRED)
 graspsim_add_layer(grasp
   SOURCES grasp/contact_wrenches.cc grasp/object_grasp.cc grasp/wrench_space.cc
-          grasp/grasp_quality.cc grasp/convex_hull.cc
+          grasp/grasp_quality.cc grasp/convex_hull.cc grasp/epsilon_search.cc
   PUBLIC_DEPS graspsim::collision
   PRIVATE_DEPS Qhull::qhullcpp)
 

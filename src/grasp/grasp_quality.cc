@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include "graspsim/grasp/epsilon_search.h"
+
 namespace graspsim::grasp {
 namespace {
 
@@ -31,8 +33,26 @@ GraspQuality CalcGraspQuality(const WrenchSpace& space) {
 }
 
 GraspQuality EvaluateGrasp(const GraspContacts& grasp, const GraspQualityOptions& options) {
-  return CalcGraspQuality(
-      BuildWrenchSpace(CalcGraspWrenches(grasp, options.cone_edges), options.space));
+  const std::vector<ContactWrenches> wrenches = CalcGraspWrenches(grasp, options.cone_edges);
+  if (options.space.volume) return CalcGraspQuality(BuildWrenchSpace(wrenches, options.space));
+  EpsilonSearchOptions search_options;
+  search_options.norm = options.space.norm;
+  const EpsilonSearch search = SearchEpsilon(wrenches, search_options);
+  if (!search.completed) {
+    GraspQuality quality = CalcGraspQuality(BuildWrenchSpace(wrenches, options.space));
+    quality.method = "qhull-fallback";
+    return quality;
+  }
+  GraspQuality quality;
+  quality.method = "search";
+  quality.force_closure = search.force_closure;
+  quality.epsilon = search.epsilon;
+  if (search.force_closure) quality.epsilon_upper_bound = search.upper_bound;
+  quality.worst_wrench = search.worst_wrench;
+  quality.facets = search.facets;
+  quality.points = search.vertices;
+  quality.problem = search.problem;
+  return quality;
 }
 
 }  // namespace graspsim::grasp

@@ -22,9 +22,19 @@ struct GraspQuality {
   /// along −worst_wrench pushes the object through that facet first); without, the facet the
   /// origin lies farthest outside of. Zero without a hull.
   Wrench worst_wrench = Wrench::Zero();
+  /// With "qhull" the hull's facets and the points it was built from; with "search" the facets
+  /// and vertices of the inner polytope the search ended with (a part of the hull's boundary
+  /// near the origin, triangulated, and the support points spanning it).
   int facets = 0;
   int points = 0;
   std::string problem;  ///< why there is no hull, empty when there is one
+  /// "qhull": from the full hull (CalcGraspQuality, or EvaluateGrasp asked for the volume);
+  /// "search": SearchEpsilon, without a hull; "qhull-fallback": the search gave up (never seen
+  /// in tests) and the hull was built instead.
+  std::string method = "qhull";
+  /// "search" with force closure: the certificate's upper bound, ε ≤ h(worst_wrench) ≤ this,
+  /// while `epsilon` is the lower bound; they differ by at most 1e-12 of the space's extent.
+  std::optional<double> epsilon_upper_bound;
 };
 
 GraspQuality CalcGraspQuality(const WrenchSpace& space);
@@ -34,7 +44,10 @@ struct GraspQualityOptions {
   WrenchSpaceOptions space;
 };
 
-/// Contact wrenches → wrench space → quality in one call.
+/// Contact wrenches → quality in one call: with space.volume through the full hull
+/// (BuildWrenchSpace, qhull); without, force closure and ε by SearchEpsilon (epsilon_search.h),
+/// which agrees with an unmerged hull to 1e-12 at a fraction of the cost and needs no L∞ points
+/// (so space.max_points does not apply).
 GraspQuality EvaluateGrasp(const GraspContacts& grasp, const GraspQualityOptions& options = {});
 
 }  // namespace graspsim::grasp

@@ -3,33 +3,19 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <Eigen/LU>
 
+#include "closed_form_grasps.h"
 #include "graspsim/grasp/grasp_quality.h"
 
 namespace graspsim::grasp {
 namespace {
 
-using math::Vector3;
+using testing::BruteForceInradius;
+using testing::OffCentreCubeGrasp;
+using testing::ThreeFingerSphereGrasp;
 
 // qhull merges facets within 1e-4 (C-0.0001), so its hyperplanes can be that far off.
 constexpr double kMergeTolerance = 2e-4;
-
-/// A cube of half-size 1 centred at the origin, two frictionless contacts on each face placed
-/// ±s off the face centre, cyclically: the face at σ e_i holds contacts at σ e_i ± s e_(i+1).
-GraspContacts OffCentreCubeGrasp(double s) {
-  GraspContacts grasp;
-  grasp.max_radius = std::sqrt(3.0);  // the cube's corners
-  for (int i = 0; i < 3; ++i)
-    for (double sigma : {1.0, -1.0})
-      for (double tau : {s, -s}) {
-        GraspContact contact;
-        contact.p_F = sigma * Vector3::Unit(i) + tau * Vector3::Unit((i + 1) % 3);
-        contact.nhat_F = -sigma * Vector3::Unit(i);
-        grasp.contacts.push_back(contact);
-      }
-  return grasp;
-}
 
 TEST(ClosedFormQuality, FrictionlessCubeWithOffCentreContacts) {
   // Contact (σ, τ) on axis i pushes −σ e_i with torque (σe_i + τe_(i+1)) × (−σe_i) / r
@@ -63,46 +49,6 @@ TEST(ClosedFormQuality, CubeContactsAtTheFaceCentresResistNoTorque) {
   const GraspQuality quality = EvaluateGrasp(OffCentreCubeGrasp(0));
   EXPECT_FALSE(quality.force_closure);
   EXPECT_EQ(quality.epsilon, -1);
-}
-
-/// Three contacts 120° apart on the equator of the unit sphere, normals to the centre.
-GraspContacts ThreeFingerSphereGrasp(double mu) {
-  GraspContacts grasp;
-  for (int j = 0; j < 3; ++j) {
-    const double phi = 2 * M_PI * j / 3;
-    GraspContact contact;
-    contact.p_F = Vector3(std::cos(phi), std::sin(phi), 0);
-    contact.nhat_F = -contact.p_F;
-    contact.mu = mu;
-    grasp.contacts.push_back(contact);
-  }
-  return grasp;
-}
-
-/// The inradius of the hull of `points` (which must hold the origin inside) without qhull: every
-/// supporting hyperplane u·w = 1 through six affinely independent points, at distance 1/|u|.
-double BruteForceInradius(const std::vector<Wrench>& points) {
-  const int n = static_cast<int>(points.size());
-  double nearest = INFINITY;
-  std::vector<int> pick(6);
-  for (int i = 0; i < 6; ++i) pick[i] = i;
-  while (true) {
-    Eigen::Matrix<double, 6, 6> A;
-    for (int r = 0; r < 6; ++r) A.row(r) = points[pick[r]].transpose();
-    Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(A);
-    if (lu.rank() == 6) {
-      const Wrench u = lu.solve(Wrench::Ones());
-      bool supporting = true;
-      for (const auto& p : points) supporting = supporting && u.dot(p) <= 1 + 1e-9;
-      if (supporting) nearest = std::min(nearest, 1 / u.norm());
-    }
-    int i = 5;
-    while (i >= 0 && pick[i] == n - 6 + i) --i;
-    if (i < 0) break;
-    ++pick[i];
-    for (int j = i + 1; j < 6; ++j) pick[j] = pick[j - 1] + 1;
-  }
-  return nearest;
 }
 
 TEST(ClosedFormQuality, SymmetricThreeFingerGraspOfASphere) {

@@ -90,9 +90,11 @@ TEST(DegenerateGrasps, RepeatedContacts) {
 }
 
 TEST(DegenerateGrasps, TooLargeALinfSpaceIsRefusedWithTheCount) {
+  // Only the hull needs the points (the support search, without volume, needs none).
   std::mt19937 random(11);
   GraspQualityOptions options;
   options.space.norm = WrenchSpaceNorm::kLinf;
+  options.space.volume = true;
   const GraspContacts grasp = testing::RandomSphereGrasp(random, 8, 0.5);  // 9^8 points
   try {
     EvaluateGrasp(grasp, options);

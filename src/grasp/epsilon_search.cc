@@ -1,0 +1,334 @@
+#include "graspsim/grasp/epsilon_search.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <unordered_map>
+#include <utility>
+
+#include <Eigen/QR>
+
+namespace graspsim::grasp {
+namespace {
+
+// The threshold of CalcGraspQuality: an origin this close to the boundary is on it.
+constexpr double kBoundaryTolerance = 1e-10;
+// Relative to the extent of the space. The bounds meet this closely; a point this close to a
+// facet's plane is on it (the edges of one friction pyramid are coplanar, symmetric grasps have
+// facets through many points), so it never splits the facet into slivers.
+constexpr double kRelativeTolerance = 1e-12;
+// A point set thinner than this (relative) in some direction is flat, as CalcAffineDimension
+// judges it from variances of 1e-20.
+constexpr double kRelativeFlatness = 1e-10;
+// Ridge keys pack five vertex ids of 12 bits.
+constexpr int kMaxVertices = 4095;
+
+/// The support function of the L1 or L∞ space, and a point where it is attained.
+class Support {
+ public:
+  Support(const std::vector<ContactWrenches>& wrenches, WrenchSpaceNorm norm)
+      : wrenches_(wrenches), norm_(norm) {}
+
+  /// The extent of the space: the largest wrench norm (L1), their sum over contacts (L∞).
+  double Scale() const {
+    double scale = 0;
+    for (const auto& contact : wrenches_) {
+      double largest = 0;
+      for (const Wrench& w : contact) largest = std::max(largest, w.norm());
+      scale = norm_ == WrenchSpaceNorm::kL1 ? std::max(scale, largest) : scale + largest;
+    }
+    return scale;
+  }
+
+  Wrench PointAlong(const Wrench& u) const {
+    Wrench point = Wrench::Zero();
+    double best_l1 = -std::numeric_limits<double>::infinity();
+    for (const auto& contact : wrenches_) {
+      // L∞: each contact adds its best edge when that helps, nothing otherwise.
+      double best = norm_ == WrenchSpaceNorm::kL1 ? best_l1 : 0.0;
+      const Wrench* chosen = nullptr;
+      for (const Wrench& w : contact)
+        if (const double value = u.dot(w); value > best) {
+          best = value;
+          chosen = &w;
+        }
+      if (chosen == nullptr) continue;
+      if (norm_ == WrenchSpaceNorm::kL1) {
+        best_l1 = best;
+        point = *chosen;
+      } else {
+        point += *chosen;
+      }
+    }
+    return point;
+  }
+
+ private:
+  const std::vector<ContactWrenches>& wrenches_;
+  WrenchSpaceNorm norm_;
+};
+
+using Vertices = std::array<int, 6>;  // ascending
+
+struct Facet {
+  Vertices vertices;
+  /// neighbours[j]: the facet across the ridge without vertices[j].
+  std::array<int, 6> neighbours;
+  Wrench normal;  // unit, pointing away from the interior point
+  double offset;  // normal·w = offset on the facet: the origin's signed distance
+  bool alive = true;
+  int visited = -1;  // the iteration that last tested it for visibility
+};
+
+std::uint64_t RidgeKey(const Vertices& vertices, int without) {
+  std::uint64_t key = 0;
+  for (int j = 0; j < 6; ++j)
+    if (j != without) key = key << 12 | static_cast<std::uint64_t>(vertices[j]);
+  return key;
+}
+
+class InnerPolytope {
+ public:
+  InnerPolytope(const Support& support, double scale)
+      : support_(support), tolerance_(kRelativeTolerance * scale) {}
+
+  /// Seven affinely independent support points, each the farthest found off the span of those
+  /// before; fewer (and the dimension they span) when the space is flat.
+  int FindSimplex(double flatness) {
+    vertices_.push_back(support_.PointAlong(Wrench::Unit(0)));
+    while (vertices_.size() < 7) {
+      const int k = static_cast<int>(vertices_.size()) - 1;
+      Eigen::Matrix<double, 6, 6> directions = Eigen::Matrix<double, 6, 6>::Identity();
+      if (k > 0) {
+        Eigen::Matrix<double, 6, Eigen::Dynamic> edges(6, k);
+        for (int j = 0; j < k; ++j) edges.col(j) = vertices_[j + 1] - vertices_[0];
+        directions =
+            Eigen::HouseholderQR<Eigen::Matrix<double, 6, Eigen::Dynamic>>(edges).householderQ();
+      }
+      double farthest = flatness;
+      Wrench chosen = Wrench::Zero();
+      for (int j = k; j < 6; ++j)
+        for (double sign : {1.0, -1.0}) {
+          const Wrench p = support_.PointAlong(sign * directions.col(j));
+          if (const double d = std::abs((p - vertices_[0]).dot(directions.col(j))); d > farthest) {
+            farthest = d;
+            chosen = p;
+          }
+        }
+      if (farthest == flatness) return k;
+      vertices_.push_back(chosen);
+    }
+    interior_ = Wrench::Zero();
+    for (const Wrench& v : vertices_) interior_ += v;
+    interior_ /= 7;
+    for (int omit = 0; omit < 7; ++omit) {
+      Vertices facet;
+      for (int j = 0, n = 0; j < 7; ++j)
+        if (j != omit) facet[n++] = j;
+      if (!AddFacet(facet)) return -1;
+    }
+    // Facet i omits vertex i; across its ridge without vertices[j] lies the facet omitting that.
+    for (int i = 0; i < 7; ++i)
+      for (int j = 0; j < 6; ++j) facets_[i].neighbours[j] = facets_[i].vertices[j];
+    return 6;
+  }
+
+  /// The alive facet nearest the origin (most negative offset when the origin is outside).
+  int Nearest() {
+    while (!queue_.empty() && !facets_[queue_.top().second].alive) queue_.pop();
+    return queue_.empty() ? -1 : queue_.top().second;
+  }
+
+  const Facet& facet(int i) const { return facets_[i]; }
+  double tolerance() const { return tolerance_; }
+  int vertex_count() const { return static_cast<int>(vertices_.size()); }
+  int facet_count() const { return alive_; }
+
+  bool IsVertex(const Wrench& p) const {
+    return std::find(vertices_.begin(), vertices_.end(), p) != vertices_.end();
+  }
+
+  /// Beneath–beyond: replaces the facets p sees (connected to `seen`, which it does) by cones
+  /// from p over their horizon. False when the result would not be a closed polytope.
+  bool Add(const Wrench& p, int seen, int iteration) {
+    if (vertex_count() >= kMaxVertices) return false;
+    const int apex = vertex_count();
+    vertices_.push_back(p);
+    std::vector<int> visible{seen};
+    facets_[seen].visited = iteration;
+    facets_[seen].alive = false;
+    struct Horizon {
+      int inside, outside, ridge;
+    };
+    std::vector<Horizon> horizon;
+    for (std::size_t i = 0; i < visible.size(); ++i) {
+      const Facet& f = facets_[visible[i]];
+      for (int j = 0; j < 6; ++j) {
+        const int g = f.neighbours[j];
+        Facet& neighbour = facets_[g];
+        if (neighbour.visited == iteration) {
+          if (!neighbour.alive) continue;  // visible: already queued
+          horizon.push_back({visible[i], g, j});
+          continue;
+        }
+        if (neighbour.normal.dot(p) - neighbour.offset > tolerance_) {
+          neighbour.visited = iteration;
+          neighbour.alive = false;
+          visible.push_back(g);
+        } else {
+          // Not visible; it may border several visible facets, so it is not marked.
+          horizon.push_back({visible[i], g, j});
+        }
+      }
+    }
+    alive_ -= static_cast<int>(visible.size());
+    // A facet found not visible from one side and later visible from another (only through
+    // rounding) would leave a dangling ridge.
+    for (const Horizon& h : horizon)
+      if (!facets_[h.outside].alive) return false;
+
+    std::unordered_map<std::uint64_t, std::pair<int, int>> open;  // ridge → facet, slot
+    for (const Horizon& h : horizon) {
+      Vertices cone;
+      int n = 0;
+      for (int j = 0; j < 6; ++j)
+        if (j != h.ridge) cone[n++] = facets_[h.inside].vertices[j];
+      cone[5] = apex;  // the largest id: the vertices stay ascending
+      const int created = static_cast<int>(facets_.size());
+      if (!AddFacet(cone)) return false;
+      Facet& facet = facets_[created];
+      facet.visited = iteration;
+      facet.neighbours[5] = h.outside;
+      Facet& outside = facets_[h.outside];
+      int back = 0;
+      while (back < 6 && outside.neighbours[back] != h.inside) ++back;
+      if (back == 6) return false;
+      outside.neighbours[back] = created;
+      // The other five ridges contain the apex and are shared with other new facets.
+      for (int j = 0; j < 5; ++j) {
+        const std::uint64_t key = RidgeKey(facet.vertices, j);
+        const auto [it, inserted] = open.try_emplace(key, created, j);
+        if (inserted) continue;
+        if (it->second.first < 0) return false;  // a third facet on one ridge
+        facet.neighbours[j] = it->second.first;
+        facets_[it->second.first].neighbours[it->second.second] = created;
+        it->second.first = -1;
+      }
+    }
+    for (const auto& [key, pair] : open)
+      if (pair.first >= 0) return false;
+    return true;
+  }
+
+ private:
+  /// A simplex facet with its plane; false when the simplex is degenerate.
+  bool AddFacet(const Vertices& vertices) {
+    Eigen::Matrix<double, 6, 5> edges;
+    for (int j = 1; j < 6; ++j) edges.col(j - 1) = vertices_[vertices[j]] - vertices_[vertices[0]];
+    const Eigen::HouseholderQR<Eigen::Matrix<double, 6, 5>> qr(edges);
+    Wrench normal = qr.householderQ() * Wrench::Unit(5);
+    double offset = 0;
+    for (int v : vertices) offset += normal.dot(vertices_[v]);
+    offset /= 6;
+    const double depth = offset - normal.dot(interior_);
+    if (std::abs(depth) <= tolerance_) return false;
+    if (depth < 0) {
+      normal = -normal;
+      offset = -offset;
+    }
+    Facet facet;
+    facet.vertices = vertices;
+    facet.neighbours.fill(-1);
+    facet.normal = normal;
+    facet.offset = offset;
+    queue_.emplace(offset, static_cast<int>(facets_.size()));
+    facets_.push_back(facet);
+    ++alive_;
+    return true;
+  }
+
+  const Support& support_;
+  double tolerance_;
+  std::vector<Wrench> vertices_;
+  Wrench interior_ = Wrench::Zero();
+  std::vector<Facet> facets_;
+  int alive_ = 0;
+  std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>, std::greater<>>
+      queue_;
+};
+
+}  // namespace
+
+EpsilonSearch SearchEpsilon(const std::vector<ContactWrenches>& wrenches,
+                            const EpsilonSearchOptions& options) {
+  EpsilonSearch result;
+  const Support support(wrenches, options.norm);
+  const double scale = support.Scale();
+  if (!(scale > 0)) {
+    result.completed = true;
+    result.problem = wrenches.empty() ? "no contacts" : "the contact wrenches are all zero";
+    return result;
+  }
+  InnerPolytope polytope(support, scale);
+  const int dimension = polytope.FindSimplex(kRelativeFlatness * scale);
+  if (dimension < 0) {
+    result.problem = "the initial simplex is degenerate";
+    return result;
+  }
+  if (dimension < 6) {
+    result.completed = true;
+    result.problem = "the contact wrenches span only " + std::to_string(dimension) +
+                     " of the 6 wrench dimensions";
+    result.vertices = polytope.vertex_count();
+    return result;
+  }
+  const auto finish = [&](const Facet& nearest, double upper, bool closure) {
+    result.completed = true;
+    result.lower_bound = nearest.offset;
+    result.upper_bound = upper;
+    result.worst_wrench = nearest.normal;
+    result.force_closure = closure;
+    result.epsilon = closure ? nearest.offset : -1;
+    result.vertices = polytope.vertex_count();
+    result.facets = polytope.facet_count();
+    return result;
+  };
+  // While the origin is outside the polytope the nearest facet is the one it is farthest beyond:
+  // growing there either swallows the origin or finds a direction no wrench can oppose.
+  while (true) {
+    const int nearest = polytope.Nearest();
+    if (nearest < 0) {
+      result.problem = "the inner polytope lost its facets";
+      return result;
+    }
+    const Facet& facet = polytope.facet(nearest);
+    const Wrench p = support.PointAlong(facet.normal);
+    const double upper = facet.normal.dot(p);
+    if (upper <= kBoundaryTolerance) {
+      // No wrench has a positive component along this normal: the origin is not inside.
+      return finish(facet, upper, false);
+    }
+    if (upper - facet.offset <= polytope.tolerance())
+      return finish(facet, upper, facet.offset > kBoundaryTolerance);
+    if (polytope.IsVertex(p)) {
+      result.problem = "a vertex of the inner polytope is beyond its nearest facet";
+      return result;
+    }
+    if (result.iterations >= options.max_iterations) {
+      result.problem = "the iteration cap of " + std::to_string(options.max_iterations) +
+                       " support points was reached";
+      return result;
+    }
+    ++result.iterations;
+    if (!polytope.Add(p, nearest, result.iterations)) {
+      result.problem = "the inner polytope lost consistency through rounding";
+      return result;
+    }
+  }
+}
+
+}  // namespace graspsim::grasp
