@@ -192,6 +192,7 @@ class InnerPolytope {
       if (!facets_[h.outside].alive) return false;
 
     std::unordered_map<std::uint64_t, std::pair<int, int>> open;  // ridge → facet, slot
+    open.reserve(5 * horizon.size());
     for (const Horizon& h : horizon) {
       Vertices cone;
       int n = 0;
@@ -225,12 +226,55 @@ class InnerPolytope {
   }
 
  private:
+  /// The unit vector orthogonal to the five edges from the first vertex: Gaussian elimination
+  /// with full pivoting on the 5 × 6 edge matrix, then back substitution with the free column
+  /// set to 1. A fixed-size hand-written elimination: Eigen's QR of a 6 × 5 block was most of
+  /// the search's time. False when the edges are (nearly) dependent.
+  bool CalcNullVector(const Vertices& vertices, Wrench* normal) const {
+    double e[5][6];
+    for (int r = 0; r < 5; ++r)
+      for (int c = 0; c < 6; ++c)
+        e[r][c] = vertices_[vertices[r + 1]][c] - vertices_[vertices[0]][c];
+    int column[6] = {0, 1, 2, 3, 4, 5};
+    double largest_pivot = 0;
+    for (int k = 0; k < 5; ++k) {
+      int pr = k, pc = k;
+      for (int r = k; r < 5; ++r)
+        for (int c = k; c < 6; ++c)
+          if (std::abs(e[r][c]) > std::abs(e[pr][pc])) {
+            pr = r;
+            pc = c;
+          }
+      const double pivot = std::abs(e[pr][pc]);
+      if (k == 0) largest_pivot = pivot;
+      if (!(pivot > 1e-14 * largest_pivot) || pivot == 0) return false;
+      if (pr != k)
+        for (int c = 0; c < 6; ++c) std::swap(e[k][c], e[pr][c]);
+      if (pc != k) {
+        for (int r = 0; r < 5; ++r) std::swap(e[r][k], e[r][pc]);
+        std::swap(column[k], column[pc]);
+      }
+      for (int r = k + 1; r < 5; ++r) {
+        const double factor = e[r][k] / e[k][k];
+        for (int c = k; c < 6; ++c) e[r][c] -= factor * e[k][c];
+      }
+    }
+    double x[6];
+    x[5] = 1;
+    for (int k = 4; k >= 0; --k) {
+      double sum = e[k][5];
+      for (int c = k + 1; c < 5; ++c) sum += e[k][c] * x[c];
+      x[k] = -sum / e[k][k];
+    }
+    for (int c = 0; c < 6; ++c) (*normal)[column[c]] = x[c];
+    normal->normalize();
+    return true;
+  }
+
   /// A simplex facet with its plane; false when the simplex is degenerate.
   bool AddFacet(const Vertices& vertices) {
-    Eigen::Matrix<double, 6, 5> edges;
-    for (int j = 1; j < 6; ++j) edges.col(j - 1) = vertices_[vertices[j]] - vertices_[vertices[0]];
-    const Eigen::HouseholderQR<Eigen::Matrix<double, 6, 5>> qr(edges);
-    Wrench normal = qr.householderQ() * Wrench::Unit(5);
+    Wrench normal;
+    if (!CalcNullVector(vertices, &normal)) return false;
     double offset = 0;
     for (int v : vertices) offset += normal.dot(vertices_[v]);
     offset /= 6;
