@@ -46,6 +46,9 @@ CLI::App* AddBatchCommand(CLI::App& app, BatchCommandOptions* options) {
                       "Run N grasps in parallel (default: 0, one thread per core)");
   command->add_option("--hand", options->hand,
                       "Grasp with the robot of this name (default: the first hand)");
+  command->add_flag("!--no-volume", options->volume,
+                    "Grade the grasp without the volume: force closure and epsilon from the "
+                    "support search, without building the hull (much faster)");
   command->add_flag("--json", options->json,
                     "Print one JSON object in SI units (m, rad) instead of a summary");
   command->add_option("--models-root", options->models_root, "Folder holding models/")
@@ -71,7 +74,7 @@ void RunBatchCommand(const BatchCommandOptions& options, std::ostream& out) {
   world_options.palm_material = options.hand_material;
   world_options.link_material = options.finger_material;
   const GraspSetup setup = LoadGraspSetup(world_options);
-  trial_options.evaluate_quality = MakeTrialQualityHook(setup.object);
+  trial_options.evaluate_quality = MakeTrialQualityHook(setup.object, options.volume);
   const auto poses =
       ReadPosesFile(options.poses_file, *setup.scene.world().robots[setup.hand].model);
 

@@ -20,10 +20,12 @@ struct BatchCommandOptions {
   std::optional<double> contact_threshold_mm;
   int threads = 0;  ///< 0: one per core
   bool json = false;
+  bool volume = true;  ///< false (--no-volume): the trial's ε by the support search, no hull
 };
 
 /// Declares `batch WORLD POSES.json [--approach MM] [--hand-material NAME]
-/// [--finger-material NAME] [--contact-threshold MM] [--threads N] [--hand NAME] [--json]
+/// [--finger-material NAME] [--contact-threshold MM] [--threads N] [--hand NAME] [--no-volume]
+/// [--json]
 /// [--models-root DIR]` on `app`.
 CLI::App* AddBatchCommand(CLI::App& app, BatchCommandOptions* options);
 

@@ -21,6 +21,9 @@ CLI::App* AddGraspCommand(CLI::App& app, GraspCommandOptions* options) {
                       "Set the material of every body of the hand (palm and links)");
   command->add_option("--contact-threshold", options->contact_threshold_mm,
                       "Bodies closer than MM millimetres touch (default: the world's, 0.1)");
+  command->add_flag("!--no-volume", options->volume,
+                    "Grade the grasp without the volume: force closure and epsilon from the "
+                    "support search, without building the hull (much faster)");
   command->add_flag("--json", options->json,
                     "Print one JSON object in SI units (m, rad) instead of a summary");
   command->add_option("--models-root", options->models_root, "Folder holding models/")
@@ -43,7 +46,7 @@ void RunGraspCommand(const GraspCommandOptions& options, std::ostream& out) {
   world_options.link_material = options.material;
   world_options.palm_material_option = world_options.link_material_option = "--material";
   const GraspSetup setup = LoadGraspSetup(world_options);
-  trial_options.evaluate_quality = MakeTrialQualityHook(setup.object);
+  trial_options.evaluate_quality = MakeTrialQualityHook(setup.object, options.volume);
 
   // The hand starts where the world file puts it, with the file's DOF values.
   const auto& initial = setup.scene.initial_state();

@@ -17,10 +17,11 @@ struct GraspCommandOptions {
   std::string material;  ///< empty: the materials of the robot file
   std::optional<double> contact_threshold_mm;
   bool json = false;
+  bool volume = true;  ///< false (--no-volume): the trial's ε by the support search, no hull
 };
 
 /// Declares `grasp WORLD [--hand NAME] [--approach MM] [--material NAME] [--contact-threshold MM]
-/// [--json] [--models-root DIR]` on `app`, parsing into `*options`.
+/// [--no-volume] [--json] [--models-root DIR]` on `app`, parsing into `*options`.
 CLI::App* AddGraspCommand(CLI::App& app, GraspCommandOptions* options);
 
 /// Runs the grasp from the world's hand pose and DOF values and writes the report to `out`, all

@@ -25,6 +25,9 @@ CLI::App* AddQualityCommand(CLI::App& app, QualityCommandOptions* options) {
       ->add_option("--edges", options->cone_edges,
                    "Friction pyramid edges per contact (default: the file's cone_edges, else 8)")
       ->check(CLI::Range(1, 100));
+  command->add_flag("!--no-volume", options->volume,
+                    "Skip the volume: force closure and epsilon from the support search, without "
+                    "building the hull (much faster; Linf then needs no point list)");
   command->add_flag("--json", options->json, "Print one JSON object instead of a summary");
   return command;
 }
@@ -37,7 +40,7 @@ void RunQualityCommand(const QualityCommandOptions& options, std::ostream& out) 
                                                   : 8;
   quality_options.space.norm =
       options.gws == "Linf" ? grasp::WrenchSpaceNorm::kLinf : grasp::WrenchSpaceNorm::kL1;
-  quality_options.space.volume = true;
+  quality_options.space.volume = options.volume;
   const grasp::GraspQuality quality = grasp::EvaluateGrasp(input.grasp, quality_options);
 
   if (options.json) {
@@ -53,7 +56,8 @@ void RunQualityCommand(const QualityCommandOptions& options, std::ostream& out) 
   out << options.file << ": " << Count(input.grasp.contacts.size(), "contact", "contacts") << ", "
       << grasp::ToString(quality_options.space.norm) << " wrench space with "
       << quality_options.cone_edges << " cone edges: " << QualityText(quality) << "\n"
-      << "  " << quality.points << " points, " << quality.facets << " facets";
+      << "  " << quality.points << (quality.method == "search" ? " support points, " : " points, ")
+      << quality.facets << " facets";
   if (quality.facets > 0) out << "; worst-case wrench direction (" << worst << ")";
   out << "\n" << std::flush;
 }

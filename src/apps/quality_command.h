@@ -14,9 +14,10 @@ struct QualityCommandOptions {
   std::string gws = "L1";         ///< "L1" or "Linf"
   std::optional<int> cone_edges;  ///< none: the file's, else 8
   bool json = false;
+  bool volume = true;  ///< false (--no-volume): ε by the support search, no hull
 };
 
-/// Declares `quality CONTACTS.json [--gws L1|Linf] [--edges M] [--json]` on `app`.
+/// Declares `quality CONTACTS.json [--gws L1|Linf] [--edges M] [--no-volume] [--json]` on `app`.
 CLI::App* AddQualityCommand(CLI::App& app, QualityCommandOptions* options);
 
 /// Evaluates the grasp and writes the report to `out`. Throws InputError for a bad file or an

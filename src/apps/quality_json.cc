@@ -13,6 +13,9 @@ Json QualityJson(const grasp::GraspQuality& quality, Json head) {
   head["worst_wrench"] = worst;
   head["facets"] = quality.facets;
   head["points"] = quality.points;
+  head["method"] = quality.method;
+  head["epsilon_upper_bound"] =
+      quality.epsilon_upper_bound ? Json(*quality.epsilon_upper_bound) : Json(nullptr);
   return head;
 }
 

@@ -5,12 +5,12 @@
 
 namespace graspsim::cli {
 
-motion::TrialQualityHook MakeTrialQualityHook(int object) {
-  return [object](const motion::Scene& scene, motion::GraspTrialResult* result) {
+motion::TrialQualityHook MakeTrialQualityHook(int object, bool volume) {
+  return [object, volume](const motion::Scene& scene, motion::GraspTrialResult* result) {
     grasp::GraspQualityOptions options;
     options.cone_edges = kTrialConeEdges;
     options.space.norm = grasp::WrenchSpaceNorm::kL1;
-    options.space.volume = true;
+    options.space.volume = volume;
     try {
       // The object does not move during a trial: it stands where the world puts it.
       const auto grasp = grasp::ObjectGraspFromContacts(result->object_contacts,

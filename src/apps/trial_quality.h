@@ -1,5 +1,6 @@
 // The quality `grasp` and `batch` report for a trial: the L1 wrench space with 8 cone edges
-// (GraspIt!'s defaults), ε and volume, from the contacts on the object in its own frame.
+// (GraspIt!'s defaults), ε and (unless turned off) volume, from the contacts on the object in its
+// own frame.
 #pragma once
 
 #include "graspsim/motion/grasp_trial.h"
@@ -10,7 +11,8 @@ inline constexpr int kTrialConeEdges = 8;
 
 /// A hook for GraspTrialOptions::evaluate_quality grading grasps of world body `object`. A
 /// problem the grasp layer refuses (an object without a max radius) is reported in the
-/// quality's `problem`, never thrown: the hook runs on a batch's worker threads.
-motion::TrialQualityHook MakeTrialQualityHook(int object);
+/// quality's `problem`, never thrown: the hook runs on a batch's worker threads. Without
+/// `volume` the quality comes from the support search (no hull).
+motion::TrialQualityHook MakeTrialQualityHook(int object, bool volume = true);
 
 }  // namespace graspsim::cli

@@ -88,6 +88,27 @@ TEST_F(CliQualityTest, CubeInL1AndLinf) {
   EXPECT_GT(linf["volume"].get<double>(), l1["volume"].get<double>());
 }
 
+TEST_F(CliQualityTest, WithoutTheVolumeTheSearchGradesTheGrasp) {
+  const std::string file = Write(CubeGrasp());
+  for (const char* gws : {"L1", "Linf"}) {
+    SCOPED_TRACE(gws);
+    const json hull = RunCliJson({"quality", file, "--gws", gws, "--json"});
+    const json fast = RunCliJson({"quality", file, "--gws", gws, "--no-volume", "--json"});
+    EXPECT_EQ(hull["method"], "qhull");
+    EXPECT_TRUE(hull["epsilon_upper_bound"].is_null());
+    EXPECT_EQ(fast["method"], "search");
+    EXPECT_TRUE(fast["volume"].is_null());
+    EXPECT_EQ(fast["force_closure"], hull["force_closure"]);
+    EXPECT_NEAR(fast["epsilon"].get<double>(), hull["epsilon"].get<double>(), 2e-4);
+    EXPECT_GE(fast["epsilon_upper_bound"].get<double>(), fast["epsilon"].get<double>());
+    EXPECT_LE(fast["epsilon_upper_bound"].get<double>() - fast["epsilon"].get<double>(), 1e-11);
+  }
+  // L1 of the off-centre cube: ε = s/3 exactly (closed_form_quality_test.cc).
+  EXPECT_NEAR(RunCliJson({"quality", file, "--no-volume", "--json"})["epsilon"].get<double>(),
+              0.5 / 3, 1e-12);
+  EXPECT_NE(RunCli({"quality", file, "--no-volume"}).out.find("support points"), std::string::npos);
+}
+
 TEST_F(CliQualityTest, EdgesFromTheFileOrTheOption) {
   const std::string file = Write(ThreeFingerGrasp());
   const json from_file = RunCliJson({"quality", file, "--json"});
