@@ -7,7 +7,6 @@
 #include <functional>
 #include <limits>
 #include <queue>
-#include <unordered_map>
 #include <utility>
 
 #include <Eigen/QR>
@@ -191,8 +190,7 @@ class InnerPolytope {
     for (const Horizon& h : horizon)
       if (!facets_[h.outside].alive) return false;
 
-    std::unordered_map<std::uint64_t, std::pair<int, int>> open;  // ridge → facet, slot
-    open.reserve(5 * horizon.size());
+    ridges_.clear();
     for (const Horizon& h : horizon) {
       Vertices cone;
       int n = 0;
@@ -210,18 +208,19 @@ class InnerPolytope {
       if (back == 6) return false;
       outside.neighbours[back] = created;
       // The other five ridges contain the apex and are shared with other new facets.
-      for (int j = 0; j < 5; ++j) {
-        const std::uint64_t key = RidgeKey(facet.vertices, j);
-        const auto [it, inserted] = open.try_emplace(key, created, j);
-        if (inserted) continue;
-        if (it->second.first < 0) return false;  // a third facet on one ridge
-        facet.neighbours[j] = it->second.first;
-        facets_[it->second.first].neighbours[it->second.second] = created;
-        it->second.first = -1;
-      }
+      for (int j = 0; j < 5; ++j) ridges_.push_back({RidgeKey(facet.vertices, j), created, j});
     }
-    for (const auto& [key, pair] : open)
-      if (pair.first >= 0) return false;
+    // Sorted, every ridge must come exactly twice: a closed polytope.
+    std::sort(ridges_.begin(), ridges_.end(),
+              [](const Ridge& a, const Ridge& b) { return a.key < b.key; });
+    for (std::size_t i = 0; i < ridges_.size(); i += 2) {
+      const Ridge& a = ridges_[i];
+      if (i + 1 == ridges_.size() || ridges_[i + 1].key != a.key) return false;
+      if (i + 2 < ridges_.size() && ridges_[i + 2].key == a.key) return false;
+      const Ridge& b = ridges_[i + 1];
+      facets_[a.facet].neighbours[a.slot] = b.facet;
+      facets_[b.facet].neighbours[b.slot] = a.facet;
+    }
     return true;
   }
 
@@ -295,8 +294,14 @@ class InnerPolytope {
     return true;
   }
 
+  struct Ridge {
+    std::uint64_t key;
+    int facet, slot;
+  };
+
   const Support& support_;
   double tolerance_;
+  std::vector<Ridge> ridges_;  // reused by Add
   std::vector<Wrench> vertices_;
   Wrench interior_ = Wrench::Zero();
   std::vector<Facet> facets_;

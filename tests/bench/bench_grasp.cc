@@ -1,12 +1,15 @@
 // The issue-4 workload: 200 approaches of the Barrett to the mug from uniformly random
 // directions (fixed seed), the approach axis through the mug's centre of mass, the palm 250 mm
-// back, the hand open; approach up to 250 mm, auto-grasp, contacts.
+// back, the hand open; approach up to 250 mm, auto-grasp, contacts; then (second argument) no
+// grading, the L1 quality by the support search (ε only), or by qhull with the volume, as
+// `graspsim-cli batch` grades (with and without --no-volume).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <random>
 
+#include "graspsim/grasp/object_grasp.h"
 #include "graspsim/io/graspit_files.h"
 #include "graspsim/motion/grasp_trial.h"
 
@@ -51,17 +54,38 @@ double Median(std::vector<double> v) {
   return v.empty() ? 0 : v[v.size() / 2];
 }
 
+enum Grading { kNoQuality = 0, kSearch = 1, kQhullWithVolume = 2 };
+
+/// Grades the mug (world body 0) from its contacts, in its own frame, with 8-edge cones.
+motion::TrialQualityHook QualityHook(bool volume) {
+  return [volume](const motion::Scene& scene, motion::GraspTrialResult* result) {
+    grasp::GraspQualityOptions options;
+    options.space.volume = volume;
+    result->quality = grasp::EvaluateGrasp(
+        grasp::ObjectGraspFromContacts(result->object_contacts, *scene.world().bodies[0].model,
+                                       scene.initial_state().X_WBody[0]),
+        options);
+  };
+}
+
 void BM_RandomApproachGrasps(benchmark::State& state) {
   auto& w = TheWorkload();
   const int threads = static_cast<int>(state.range(0));
+  const auto grading = static_cast<Grading>(state.range(1));
+  motion::GraspTrialOptions options = w.options;
+  if (grading != kNoQuality) options.evaluate_quality = QualityHook(grading == kQhullWithVolume);
   std::vector<motion::GraspTrialResult> results;
   for (auto _ : state) {
-    results = motion::RunGraspBatch(w.scene, 0, 0, w.poses, w.options, threads);
+    results = motion::RunGraspBatch(w.scene, 0, 0, w.poses, options, threads);
     benchmark::DoNotOptimize(results.data());
   }
-  std::vector<double> approach, grasp, total, queries;
-  int ok = 0;
+  std::vector<double> approach, grasp, total, queries, quality;
+  int ok = 0, closures = 0;
   for (const auto& r : results) {
+    if (r.quality) {
+      quality.push_back(r.quality_ms);
+      closures += r.quality->force_closure;
+    }
     approach.push_back(r.approach_ms);
     grasp.push_back(r.autograsp_ms);
     total.push_back(r.total_ms);
@@ -71,12 +95,23 @@ void BM_RandomApproachGrasps(benchmark::State& state) {
   state.counters["median_approach_ms"] = Median(approach);
   state.counters["median_autograsp_ms"] = Median(grasp);
   state.counters["median_total_ms"] = Median(total);
+  if (grading != kNoQuality) {
+    double sum = 0;
+    for (double ms : quality) sum += ms;
+    state.counters["median_quality_ms"] = Median(quality);
+    state.counters["mean_quality_ms"] = quality.empty() ? 0 : sum / quality.size();
+    state.counters["force_closure"] = closures;
+  }
   state.counters["median_queries"] = Median(queries);
   state.counters["grasps_with_contacts"] = ok;
   state.counters["grasps_per_second"] = benchmark::Counter(
       static_cast<double>(w.poses.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_RandomApproachGrasps)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RandomApproachGrasps)
+    ->ArgsProduct({{1, 2}, {kNoQuality, kSearch, kQhullWithVolume}})
+    ->ArgNames({"threads", "grading"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -1,6 +1,7 @@
-// Grasp quality cost: ε alone and ε + volume of the L1 space for 4–16 contacts × 8 cone edges
-// (seeded random force-closure grasps of a sphere), beside a plain qhull call with GraspIt!'s
-// options on the same points. See docs/performance.md, "Grasp quality".
+// Grasp quality cost: ε alone (the support search) and ε + volume (qhull) of the L1 space for
+// 4–16 contacts × 8 cone edges (seeded random force-closure grasps of a sphere), beside a plain
+// qhull call with GraspIt!'s options on the same points, and the search in the L∞ space, which
+// qhull cannot reach past a few contacts. See docs/performance.md, "Grasp quality".
 #include <random>
 #include <sstream>
 #include <vector>
@@ -29,22 +30,29 @@ grasp::GraspContacts ForceClosureGrasp(int contacts) {
   }
 }
 
-void Quality(benchmark::State& state, bool volume) {
+void Quality(benchmark::State& state, bool volume,
+             grasp::WrenchSpaceNorm norm = grasp::WrenchSpaceNorm::kL1) {
   const auto grasp = ForceClosureGrasp(static_cast<int>(state.range(0)));
   grasp::GraspQualityOptions options;
   options.cone_edges = kConeEdges;
   options.space.volume = volume;
-  int facets = 0;
+  options.space.norm = norm;
+  grasp::GraspQuality quality;
   for (auto _ : state) {
-    const auto quality = grasp::EvaluateGrasp(grasp, options);
+    quality = grasp::EvaluateGrasp(grasp, options);
     benchmark::DoNotOptimize(quality.epsilon);
-    facets = quality.facets;
   }
-  state.counters["facets"] = facets;
+  // The search: the facets and vertices of its final inner polytope; qhull: of the hull.
+  state.counters["facets"] = quality.facets;
+  state.counters["points"] = quality.points;
+  if (quality.method != (volume ? "qhull" : "search")) state.SkipWithError(quality.method.c_str());
 }
 
 void BM_Epsilon(benchmark::State& state) { Quality(state, false); }
 void BM_EpsilonAndVolume(benchmark::State& state) { Quality(state, true); }
+void BM_EpsilonLinf(benchmark::State& state) {
+  Quality(state, false, grasp::WrenchSpaceNorm::kLinf);
+}
 
 /// qhull alone on the same wrenches, as GraspIt! ran it ("Pp n Qx C-0.0001"), ε from the facets.
 void BM_PlainQhullGraspItOptions(benchmark::State& state) {
@@ -68,6 +76,7 @@ void BM_PlainQhullGraspItOptions(benchmark::State& state) {
 
 BENCHMARK(BM_Epsilon)->Arg(4)->Arg(8)->Arg(12)->Arg(16)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EpsilonAndVolume)->Arg(4)->Arg(8)->Arg(12)->Arg(16)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EpsilonLinf)->Arg(4)->Arg(8)->Arg(12)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlainQhullGraspItOptions)
     ->Arg(4)
     ->Arg(8)
