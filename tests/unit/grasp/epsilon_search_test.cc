@@ -248,6 +248,19 @@ TEST(EpsilonSearch, ThreadsGetTheSameResultsAsOneThread) {
   for (const auto& results : per_thread) EXPECT_EQ(results, expected);
 }
 
+TEST(EpsilonSearch, TheIterationCapLeavesTheSearchIncomplete) {
+  // The caller (EvaluateGrasp) then builds the hull; with the default cap it never happens.
+  const auto wrenches = CalcGraspWrenches(testing::ThreeFingerSphereGrasp(0.5), 8);
+  EpsilonSearchOptions options;
+  options.max_iterations = 2;
+  const EpsilonSearch capped = SearchEpsilon(wrenches, options);
+  EXPECT_FALSE(capped.completed);
+  EXPECT_EQ(capped.problem, "the iteration cap of 2 support points was reached");
+  const EpsilonSearch full = SearchEpsilon(wrenches);
+  EXPECT_TRUE(full.completed);
+  EXPECT_GT(full.iterations, 2);
+}
+
 TEST(EpsilonSearch, EvaluateGraspSearchesUnlessTheVolumeIsAsked) {
   const GraspContacts grasp = testing::OffCentreCubeGrasp(0.5);
   GraspQualityOptions options;
