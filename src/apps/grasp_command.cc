@@ -31,6 +31,9 @@ CLI::App* AddGraspCommand(CLI::App& app, GraspCommandOptions* options) {
   command->add_flag("--soft-fingers", options->soft_fingers,
                     "Grade the grasp with soft-finger contacts: torsional friction from the "
                     "curvature of the object and finger meshes (5 N, 3 mm rubber layer)");
+  command->add_flag("!--no-volume", options->volume,
+                    "Grade the grasp without the volume: force closure and epsilon from the "
+                    "support search, without building the hull (much faster)");
   command->add_flag("--json", options->json,
                     "Print one JSON object in SI units (m, rad) instead of a summary");
   command->add_option("--models-root", options->models_root, "Folder holding models/")
@@ -53,7 +56,8 @@ void RunGraspCommand(const GraspCommandOptions& options, std::ostream& out) {
   world_options.link_material = options.material;
   world_options.palm_material_option = world_options.link_material_option = "--material";
   const GraspSetup setup = LoadGraspSetup(world_options);
-  trial_options.evaluate_quality = MakeTrialQualityHook(setup.object, options.soft_fingers);
+  trial_options.evaluate_quality =
+      MakeTrialQualityHook(setup.object, options.volume, options.soft_fingers);
 
   // The hand starts where the world file puts it, with the file's DOF values.
   const auto& initial = setup.scene.initial_state();

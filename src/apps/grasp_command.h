@@ -19,10 +19,12 @@ struct GraspCommandOptions {
   bool json = false;
   bool forces = false;        ///< also optimise the grasp forces and report manipulability
   bool soft_fingers = false;  ///< soft-finger contacts with torsion from the meshes (§5.6)
+  bool volume = true;         ///< false (--no-volume): the trial's ε by the support search, no hull
 };
 
 /// Declares `grasp WORLD [--hand NAME] [--approach MM] [--material NAME] [--contact-threshold MM]
-/// [--forces] [--json] [--models-root DIR]` on `app`, parsing into `*options`.
+/// [--forces] [--soft-fingers] [--no-volume] [--json] [--models-root DIR]` on `app`, parsing into
+/// `*options`.
 CLI::App* AddGraspCommand(CLI::App& app, GraspCommandOptions* options);
 
 /// Runs the grasp from the world's hand pose and DOF values and writes the report to `out`, all

@@ -40,6 +40,9 @@ CLI::App* AddQualityCommand(CLI::App& app, QualityCommandOptions* options) {
   command->add_option("--fix", options->fix,
                       "Also slice the wrench space in 3-D, fixing three coordinates, e.g. "
                       "tx=0,ty=0,tz=0.1 (of fx fy fz tx ty tz, torques divided by max_radius)");
+  command->add_flag("!--no-volume", options->volume,
+                    "Skip the volume: force closure and epsilon from the support search, without "
+                    "building the hull (much faster; Linf then needs no point list)");
   command->add_flag("--json", options->json, "Print one JSON object instead of a summary");
   return command;
 }
@@ -61,16 +64,24 @@ void RunQualityCommand(const QualityCommandOptions& options, std::ostream& out) 
                                                   : 8;
   quality_options.space.norm =
       options.gws == "Linf" ? grasp::WrenchSpaceNorm::kLinf : grasp::WrenchSpaceNorm::kL1;
-  quality_options.space.volume = true;
-  const grasp::WrenchSpace space = grasp::BuildWrenchSpace(
-      grasp::CalcGraspWrenches(input.grasp, quality_options.cone_edges), quality_options.space);
-  const grasp::GraspQuality quality = grasp::CalcGraspQuality(space);
+  quality_options.space.volume = options.volume;
+  // A slice or a task wrench space needs the hull's facets; ε and force closure alone do not.
+  const bool needs_hull = slice || input.task_wrenches || input.task_ellipsoid;
+  std::optional<grasp::WrenchSpace> space;
+  grasp::GraspQuality quality;
+  if (needs_hull) {
+    space = grasp::BuildWrenchSpace(
+        grasp::CalcGraspWrenches(input.grasp, quality_options.cone_edges), quality_options.space);
+    quality = grasp::CalcGraspQuality(*space);
+  } else {
+    quality = grasp::EvaluateGrasp(input.grasp, quality_options);
+  }
   std::optional<grasp::WrenchProjection> projection;
-  if (slice) projection = grasp::ProjectWrenchSpace(space, *slice);
+  if (slice) projection = grasp::ProjectWrenchSpace(*space, *slice);
   std::optional<grasp::TaskWrenchQuality> task_points, task_ellipsoid;
-  if (input.task_wrenches) task_points = grasp::CalcTaskWrenchQuality(space, *input.task_wrenches);
+  if (input.task_wrenches) task_points = grasp::CalcTaskWrenchQuality(*space, *input.task_wrenches);
   if (input.task_ellipsoid)
-    task_ellipsoid = grasp::CalcTaskWrenchQuality(space, *input.task_ellipsoid);
+    task_ellipsoid = grasp::CalcTaskWrenchQuality(*space, *input.task_ellipsoid);
 
   if (options.json) {
     const Json head = {{"file", options.file},
@@ -91,7 +102,8 @@ void RunQualityCommand(const QualityCommandOptions& options, std::ostream& out) 
       << grasp::ToString(quality_options.space.norm) << " wrench space with "
       << quality_options.cone_edges << " cone edges" << (soft > 0 ? " (20 for soft fingers)" : "")
       << ": " << QualityText(quality) << "\n"
-      << "  " << quality.points << " points, " << quality.facets << " facets";
+      << "  " << quality.points << (quality.method == "search" ? " support points, " : " points, ")
+      << quality.facets << " facets";
   if (quality.facets > 0) out << "; worst-case wrench direction (" << worst << ")";
   out << "\n";
   if (options.soft_fingers) out << "  " << Count(soft, "soft finger", "soft fingers") << "\n";

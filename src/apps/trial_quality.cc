@@ -26,12 +26,12 @@ const multibody::BodyModel* ModelOf(const motion::Scene& scene, int body) {
 
 }  // namespace
 
-motion::TrialQualityHook MakeTrialQualityHook(int object, bool soft_fingers) {
-  return [object, soft_fingers](const motion::Scene& scene, motion::GraspTrialResult* result) {
+motion::TrialQualityHook MakeTrialQualityHook(int object, bool volume, bool soft_fingers) {
+  return [object, volume, soft_fingers](const motion::Scene& scene, motion::GraspTrialResult* result) {
     grasp::GraspQualityOptions options;
     options.cone_edges = kTrialConeEdges;
     options.space.norm = grasp::WrenchSpaceNorm::kL1;
-    options.space.volume = true;
+    options.space.volume = volume;
     try {
       // The object does not move during a trial: it stands where the world puts it.
       const auto& model = *scene.world().bodies.at(object).model;
