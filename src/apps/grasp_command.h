@@ -19,7 +19,7 @@ struct GraspCommandOptions {
   bool json = false;
   bool forces = false;        ///< also optimise the grasp forces and report manipulability
   bool soft_fingers = false;  ///< soft-finger contacts with torsion from the meshes (§5.6)
-  bool volume = true;         ///< false (--no-volume): the trial's ε by the support search, no hull
+  bool volume = true;  ///< false (--no-volume): the trial's ε by the support search, no hull
 };
 
 /// Declares `grasp WORLD [--hand NAME] [--approach MM] [--material NAME] [--contact-threshold MM]
