@@ -17,14 +17,16 @@ struct ConvexHull6 {
   std::string problem;  ///< qhull's first message line when it failed
 };
 
-/// qhull options as GraspIt! used them (Qx: exact pre-merges; C-0.0001: merge facets whose
-/// centrums are within 1e-4, so near-coplanar facets of the many wrench points become one);
-/// the output options Pp and n of GraspIt!'s command line only shape printed output. Q12:
-/// qhull 2019 and later stop with "wide merge ... (dupridge)" on the many nearly coincident
-/// ridges of an L∞ space, a check the qhull GraspIt! was built with did not make; Q12 merges
-/// on as that qhull did. No QJ (HEAD's joggle): flat input must stay flat, so that a grasp that
-/// cannot resist every wrench is reported as such instead of as a thin hull.
-inline constexpr const char* kQhullOptions = "Qx C-0.0001 Q12";
+/// qhull options: Qx (exact pre-merges) as GraspIt!, but not its C-0.0001 (merge facets whose
+/// centrums are within 1e-4): the merged hyperplanes put ε up to 3e-3 (relative) off, flip a
+/// borderline force-closure verdict and under-report volumes (docs/adr/0005-fast-epsilon.md).
+/// Without it qhull merges only facets coplanar to rounding, and is no slower on wrench sets.
+/// GraspIt!'s output options Pp and n only shape printed output. Q12: qhull 2019 and later stop
+/// with "wide merge ... (dupridge)" on the many nearly coincident ridges of an L∞ space, a check
+/// the qhull GraspIt! was built with did not make; Q12 merges on as that qhull did. No QJ
+/// (HEAD's joggle): flat input must stay flat, so that a grasp that cannot resist every wrench is
+/// reported as such instead of as a thin hull.
+inline constexpr const char* kQhullOptions = "Qx Q12";
 /// Even with Q12, qhull 8 sometimes gives up on the many nearly coincident ridges of an L∞
 /// space ("QH6271 topology error ... wide merge"). Points that do span 6-D are then hulled
 /// again with their input joggled (GraspIt! HEAD's QJ), which never needs merging.

@@ -14,8 +14,9 @@ using testing::BruteForceInradius;
 using testing::OffCentreCubeGrasp;
 using testing::ThreeFingerSphereGrasp;
 
-// qhull merges facets within 1e-4 (C-0.0001), so its hyperplanes can be that far off.
-constexpr double kMergeTolerance = 2e-4;
+// qhull merges only facets coplanar to rounding (no C-0.0001): its hyperplanes are exact to
+// rounding, far inside this.
+constexpr double kHullTolerance = 1e-9;
 
 TEST(ClosedFormQuality, FrictionlessCubeWithOffCentreContacts) {
   // Contact (σ, τ) on axis i pushes −σ e_i with torque (σe_i + τe_(i+1)) × (−σe_i) / r
@@ -33,15 +34,15 @@ TEST(ClosedFormQuality, FrictionlessCubeWithOffCentreContacts) {
   options.space.volume = true;
   const GraspQuality quality = EvaluateGrasp(OffCentreCubeGrasp(s), options);
   EXPECT_TRUE(quality.force_closure);
-  EXPECT_NEAR(quality.epsilon, expected_epsilon, kMergeTolerance);
+  EXPECT_NEAR(quality.epsilon, expected_epsilon, kHullTolerance);
   ASSERT_TRUE(quality.volume);
   EXPECT_NEAR(*quality.volume, expected_volume, 1e-3 * expected_volume);
   EXPECT_EQ(quality.points, 12);
   // The worst direction is pure torque, ±1/√3 on each torque axis.
   EXPECT_NEAR(quality.worst_wrench.norm(), 1, 1e-9);
-  EXPECT_NEAR(quality.worst_wrench.head<3>().norm(), 0, kMergeTolerance);
+  EXPECT_NEAR(quality.worst_wrench.head<3>().norm(), 0, kHullTolerance);
   for (int i = 3; i < 6; ++i)
-    EXPECT_NEAR(std::abs(quality.worst_wrench[i]), 1 / std::sqrt(3.0), kMergeTolerance);
+    EXPECT_NEAR(std::abs(quality.worst_wrench[i]), 1 / std::sqrt(3.0), kHullTolerance);
 }
 
 TEST(ClosedFormQuality, CubeContactsAtTheFaceCentresResistNoTorque) {
@@ -65,11 +66,11 @@ TEST(ClosedFormQuality, SymmetricThreeFingerGraspOfASphere) {
     options.cone_edges = 6;  // θ = 0 is an edge, so |a| = 1 is reached; 18 points
     const GraspQuality quality = EvaluateGrasp(grasp, options);
     ASSERT_TRUE(quality.force_closure);
-    EXPECT_LE(quality.epsilon, 3 * mu / std::sqrt(17.0) + kMergeTolerance);
+    EXPECT_LE(quality.epsilon, 3 * mu / std::sqrt(17.0) + kHullTolerance);
     std::vector<Wrench> points;
     for (const auto& contact : CalcGraspWrenches(grasp, options.cone_edges))
       points.insert(points.end(), contact.begin(), contact.end());
-    EXPECT_NEAR(quality.epsilon, BruteForceInradius(points), kMergeTolerance);
+    EXPECT_NEAR(quality.epsilon, BruteForceInradius(points), kHullTolerance);
   }
 }
 

@@ -9,8 +9,9 @@
 namespace graspsim::grasp {
 namespace {
 
-// qhull merges facets within 1e-4 (C-0.0001): points may sit that far outside a merged facet.
-constexpr double kMergeTolerance = 1e-3;
+// qhull merges only facets coplanar to rounding (no C-0.0001): its hyperplanes are exact to
+// rounding, far inside this.
+constexpr double kHullTolerance = 1e-9;
 
 struct RandomGraspCase {
   GraspContacts grasp;
@@ -40,13 +41,13 @@ TEST(QualityInvariants, EveryContactWrenchIsInsideItsHullAndNoVertexIsNearerThan
     const WrenchSpace space = BuildWrenchSpace(entry.wrenches, {});
     ASSERT_FALSE(space.facets.empty()) << space.problem;
     for (const auto& contact : entry.wrenches)
-      for (const auto& w : contact) EXPECT_TRUE(space.Contains(w, kMergeTolerance));
+      for (const auto& w : contact) EXPECT_TRUE(space.Contains(w, kHullTolerance));
     const GraspQuality quality = CalcGraspQuality(space);
     if (!quality.force_closure) continue;
     ++closures;
     ASSERT_FALSE(space.vertices.empty());
     for (std::size_t v : space.vertices)
-      EXPECT_LE(quality.epsilon, space.points.at(v).norm() + kMergeTolerance);
+      EXPECT_LE(quality.epsilon, space.points.at(v).norm() + kHullTolerance);
     // The worst wrench is a unit facet normal; ε is its facet's distance.
     EXPECT_NEAR(quality.worst_wrench.norm(), 1, 1e-9);
   }
@@ -67,13 +68,13 @@ TEST(QualityInvariants, TheLinfSpaceHoldsTheL1Space) {
     linf_options.norm = WrenchSpaceNorm::kLinf;
     const WrenchSpace linf = BuildWrenchSpace(entry.wrenches, linf_options);
     ASSERT_FALSE(linf.facets.empty()) << linf.problem;
-    for (const auto& w : l1.points) EXPECT_TRUE(linf.Contains(w, kMergeTolerance));
+    for (const auto& w : l1.points) EXPECT_TRUE(linf.Contains(w, kHullTolerance));
     const GraspQuality q1 = CalcGraspQuality(l1);
     const GraspQuality qinf = CalcGraspQuality(linf);
     if (q1.force_closure) {
       ++closures;
       EXPECT_TRUE(qinf.force_closure);
-      EXPECT_GE(qinf.epsilon, q1.epsilon - kMergeTolerance);
+      EXPECT_GE(qinf.epsilon, q1.epsilon - kHullTolerance);
     }
   }
   EXPECT_GT(closures, 5);
@@ -90,7 +91,7 @@ TEST(QualityInvariants, EpsilonGrowsWithFriction) {
     for (double mu : {0.1, 0.2, 0.4, 0.6, 0.8, 1.0}) {
       for (auto& contact : grasp.contacts) contact.mu = mu;
       const double epsilon = EvaluateGrasp(grasp).epsilon;
-      EXPECT_GE(epsilon, previous - kMergeTolerance) << "µ " << mu << ", trial " << trial;
+      EXPECT_GE(epsilon, previous - kHullTolerance) << "µ " << mu << ", trial " << trial;
       if (epsilon > 0 && previous > 0) ++checked;
       previous = epsilon;
     }
