@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include <Eigen/LU>
@@ -44,6 +45,62 @@ inline GraspContacts ThreeFingerSphereGrasp(double mu) {
     contact.mu = mu;
     grasp.contacts.push_back(contact);
   }
+  return grasp;
+}
+
+/// Six contacts at the face centres of a cube of half-size 1, normals to the centre, friction µ:
+/// force closure for µ > 0.
+inline GraspContacts CubeFaceCentreGrasp(double mu) {
+  GraspContacts grasp;
+  grasp.max_radius = std::sqrt(3.0);
+  for (int i = 0; i < 3; ++i)
+    for (double s : {1.0, -1.0}) {
+      GraspContact contact;
+      contact.p_F = s * math::Vector3::Unit(i);
+      contact.nhat_F = -s * math::Vector3::Unit(i);
+      contact.mu = mu;
+      grasp.contacts.push_back(contact);
+    }
+  return grasp;
+}
+
+/// Twelve frictionless contacts around the unit circle in z = 0 with in-plane normals tilted by
+/// 0.3 rad: forces in the plane and torques about z only, a 3-D wrench set.
+inline GraspContacts CoplanarCircleGrasp() {
+  GraspContacts grasp;
+  for (int j = 0; j < 12; ++j) {
+    const double phi = 2 * M_PI * j / 12;
+    GraspContact contact;
+    contact.p_F = math::Vector3(std::cos(phi), std::sin(phi), 0);
+    contact.nhat_F = -math::Vector3(std::cos(phi + 0.3), std::sin(phi + 0.3), 0);
+    grasp.contacts.push_back(contact);
+  }
+  return grasp;
+}
+
+/// Ten contacts at random points of the plane z = −1, every normal +z, friction µ: the forces
+/// all have f_z = 1, so the origin is outside whatever µ.
+inline GraspContacts ParallelNormalsGrasp(std::mt19937& random, double mu) {
+  std::uniform_real_distribution<double> coordinate(-1, 1);
+  GraspContacts grasp;
+  for (int j = 0; j < 10; ++j) {
+    GraspContact contact;
+    contact.p_F = Vector3(coordinate(random), coordinate(random), -1);
+    contact.nhat_F = Vector3::UnitZ();
+    contact.mu = mu;
+    grasp.contacts.push_back(contact);
+  }
+  return grasp;
+}
+
+/// The same frictional contact (on the unit sphere's pole, µ = 0.5) eight times.
+inline GraspContacts RepeatedContactGrasp() {
+  GraspContacts grasp;
+  GraspContact contact;
+  contact.p_F = Vector3(0, 0, 1);
+  contact.nhat_F = -Vector3::UnitZ();
+  contact.mu = 0.5;
+  grasp.contacts.assign(8, contact);
   return grasp;
 }
 

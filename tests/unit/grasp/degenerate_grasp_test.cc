@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "closed_form_grasps.h"
 #include "grasp/internal_convex_hull.h"
 #include "graspsim/common/error.h"
 #include "graspsim/grasp/grasp_quality.h"
@@ -47,14 +48,7 @@ TEST(DegenerateGrasps, NoneToSixFrictionlessContacts) {
 TEST(DegenerateGrasps, CoplanarFrictionlessContacts) {
   // Contacts around a circle in z = 0 with in-plane normals: forces in the plane, torques about
   // z only — a 3-D wrench set.
-  GraspContacts grasp;
-  for (int j = 0; j < 12; ++j) {
-    const double phi = 2 * M_PI * j / 12;
-    GraspContact contact;
-    contact.p_F = Vector3(std::cos(phi), std::sin(phi), 0);
-    contact.nhat_F = -Vector3(std::cos(phi + 0.3), std::sin(phi + 0.3), 0);
-    grasp.contacts.push_back(contact);
-  }
+  const GraspContacts grasp = testing::CoplanarCircleGrasp();
   ExpectNotForceClosureQuietly(grasp, WrenchSpaceNorm::kL1);
   ExpectNotForceClosureQuietly(grasp, WrenchSpaceNorm::kLinf);
 }
@@ -63,30 +57,15 @@ TEST(DegenerateGrasps, ParallelNormals) {
   // Every normal +z: frictionless, a 3-D set (f_z, τ_x, τ_y); with friction a full 6-D hull, but
   // every force has f_z = 1, so the origin is outside.
   std::mt19937 random(5);
-  std::uniform_real_distribution<double> coordinate(-1, 1);
   for (double mu : {0.0, 0.5}) {
     SCOPED_TRACE(mu);
-    GraspContacts grasp;
-    for (int j = 0; j < 10; ++j) {
-      GraspContact contact;
-      contact.p_F = Vector3(coordinate(random), coordinate(random), -1);
-      contact.nhat_F = Vector3::UnitZ();
-      contact.mu = mu;
-      grasp.contacts.push_back(contact);
-    }
-    ExpectNotForceClosureQuietly(grasp, WrenchSpaceNorm::kL1);
+    ExpectNotForceClosureQuietly(testing::ParallelNormalsGrasp(random, mu), WrenchSpaceNorm::kL1);
   }
 }
 
 TEST(DegenerateGrasps, RepeatedContacts) {
   // The same frictional contact eight times: eight identical cones, a 3-D set of forces.
-  GraspContacts grasp;
-  GraspContact contact;
-  contact.p_F = Vector3(0, 0, 1);
-  contact.nhat_F = -Vector3::UnitZ();
-  contact.mu = 0.5;
-  grasp.contacts.assign(8, contact);
-  ExpectNotForceClosureQuietly(grasp, WrenchSpaceNorm::kL1);
+  ExpectNotForceClosureQuietly(testing::RepeatedContactGrasp(), WrenchSpaceNorm::kL1);
 }
 
 TEST(DegenerateGrasps, TooLargeALinfSpaceIsRefusedWithTheCount) {

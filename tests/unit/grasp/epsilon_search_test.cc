@@ -91,14 +91,7 @@ TEST(EpsilonSearch, NoneToSixFrictionlessContacts) {
 TEST(EpsilonSearch, FlatSetsSayHowFlat) {
   // Contacts around a circle in z = 0 with in-plane normals: forces in the plane, torques about
   // z only.
-  GraspContacts grasp;
-  for (int j = 0; j < 12; ++j) {
-    const double phi = 2 * M_PI * j / 12;
-    GraspContact contact;
-    contact.p_F = Vector3(std::cos(phi), std::sin(phi), 0);
-    contact.nhat_F = -Vector3(std::cos(phi + 0.3), std::sin(phi + 0.3), 0);
-    grasp.contacts.push_back(contact);
-  }
+  const GraspContacts grasp = testing::CoplanarCircleGrasp();
   for (WrenchSpaceNorm norm : {WrenchSpaceNorm::kL1, WrenchSpaceNorm::kLinf}) {
     const EpsilonSearch search = Search(grasp, norm);
     ExpectNotForceClosure(search);
@@ -111,25 +104,12 @@ TEST(EpsilonSearch, FlatSetsSayHowFlat) {
 
 TEST(EpsilonSearch, ParallelNormalsAndRepeatedContacts) {
   std::mt19937 random(5);
-  std::uniform_real_distribution<double> coordinate(-1, 1);
   for (double mu : {0.0, 0.5}) {
-    GraspContacts grasp;
-    for (int j = 0; j < 10; ++j) {
-      GraspContact contact;
-      contact.p_F = Vector3(coordinate(random), coordinate(random), -1);
-      contact.nhat_F = Vector3::UnitZ();
-      contact.mu = mu;
-      grasp.contacts.push_back(contact);
-    }
+    const GraspContacts grasp = testing::ParallelNormalsGrasp(random, mu);
     ExpectNotForceClosure(Search(grasp));
     ExpectNotForceClosure(Search(grasp, WrenchSpaceNorm::kLinf));
   }
-  GraspContacts repeated;
-  GraspContact contact;
-  contact.p_F = Vector3(0, 0, 1);
-  contact.nhat_F = -Vector3::UnitZ();
-  contact.mu = 0.5;
-  repeated.contacts.assign(8, contact);
+  const GraspContacts repeated = testing::RepeatedContactGrasp();
   ExpectNotForceClosure(Search(repeated));
   ExpectNotForceClosure(Search(repeated, WrenchSpaceNorm::kLinf));
 }

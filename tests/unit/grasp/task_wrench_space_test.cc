@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "closed_form_grasps.h"
 #include "graspsim/common/error.h"
 #include "graspsim/grasp/grasp_quality.h"
 #include "graspsim/grasp/task_wrench_space.h"
@@ -41,16 +42,7 @@ TEST(TaskWrenchSpace, BoxInBox) {
 
 TEST(TaskWrenchSpace, UnitBallGivesEpsilon) {
   // A real force-closure grasp: six frictional contacts at the face centres of a cube.
-  GraspContacts grasp;
-  grasp.max_radius = std::sqrt(3.0);
-  for (int i = 0; i < 3; ++i)
-    for (double s : {1.0, -1.0}) {
-      GraspContact contact;
-      contact.p_F = s * math::Vector3::Unit(i);
-      contact.nhat_F = -s * math::Vector3::Unit(i);
-      contact.mu = 0.4;
-      grasp.contacts.push_back(contact);
-    }
+  const GraspContacts grasp = testing::CubeFaceCentreGrasp(0.4);
   const WrenchSpace space = BuildWrenchSpace(CalcGraspWrenches(grasp, 8), {});
   const GraspQuality quality = CalcGraspQuality(space);
   ASSERT_TRUE(quality.force_closure);

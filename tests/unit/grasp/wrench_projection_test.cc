@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "closed_form_grasps.h"
 #include "graspsim/common/error.h"
 #include "graspsim/grasp/grasp_quality.h"
 #include "graspsim/grasp/wrench_projection.h"
@@ -162,23 +163,9 @@ TEST(WrenchProjection, RejectsSlicesThatDoNotFixThreeCoordinates) {
   EXPECT_THROW(ProjectWrenchSpace(space, nan), InputError);
 }
 
-/// Six frictional contacts at the face centres of a cube of half-size 1: force closure.
-GraspContacts CubeGrasp(double mu) {
-  GraspContacts grasp;
-  grasp.max_radius = std::sqrt(3.0);
-  for (int i = 0; i < 3; ++i)
-    for (double s : {1.0, -1.0}) {
-      GraspContact contact;
-      contact.p_F = s * math::Vector3::Unit(i);
-      contact.nhat_F = -s * math::Vector3::Unit(i);
-      contact.mu = mu;
-      grasp.contacts.push_back(contact);
-    }
-  return grasp;
-}
-
 TEST(WrenchProjection, ForceSpaceOfARealGraspLiftsIntoTheHull) {
-  const WrenchSpace space = BuildWrenchSpace(CalcGraspWrenches(CubeGrasp(0.5), 8), {});
+  const WrenchSpace space =
+      BuildWrenchSpace(CalcGraspWrenches(testing::CubeFaceCentreGrasp(0.5), 8), {});
   ASSERT_TRUE(CalcGraspQuality(space).force_closure);
   for (const WrenchSlice& slice : {ForceSpaceSlice(), TorqueSpaceSlice()}) {
     const WrenchProjection p = ProjectWrenchSpace(space, slice);
