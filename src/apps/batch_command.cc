@@ -49,6 +49,9 @@ CLI::App* AddBatchCommand(CLI::App& app, BatchCommandOptions* options) {
   command->add_flag("!--no-volume", options->volume,
                     "Grade the grasp without the volume: force closure and epsilon from the "
                     "support search, without building the hull (much faster)");
+  command->add_flag("--soft-fingers", options->soft_fingers,
+                    "Grade each grasp with soft-finger contacts: torsional friction from the "
+                    "curvature of the object and finger meshes (5 N, 3 mm rubber layer)");
   command->add_flag("--json", options->json,
                     "Print one JSON object in SI units (m, rad) instead of a summary");
   command->add_option("--models-root", options->models_root, "Folder holding models/")
@@ -74,7 +77,8 @@ void RunBatchCommand(const BatchCommandOptions& options, std::ostream& out) {
   world_options.palm_material = options.hand_material;
   world_options.link_material = options.finger_material;
   const GraspSetup setup = LoadGraspSetup(world_options);
-  trial_options.evaluate_quality = MakeTrialQualityHook(setup.object, options.volume);
+  trial_options.evaluate_quality =
+      MakeTrialQualityHook(setup.object, options.volume, options.soft_fingers);
   const auto poses =
       ReadPosesFile(options.poses_file, *setup.scene.world().robots[setup.hand].model);
 
@@ -90,6 +94,7 @@ void RunBatchCommand(const BatchCommandOptions& options, std::ostream& out) {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
   BatchRun run{options.file, options.poses_file, setup, trial_options, {}, {}, threads, wall_ms};
+  run.soft_fingers = options.soft_fingers;
   run.results = std::move(results);
   for (const auto& result : run.results)
     run.reports.push_back(MakeTrialReport(setup.scene, setup.hand, trial_options, result));

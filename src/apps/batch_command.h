@@ -21,12 +21,12 @@ struct BatchCommandOptions {
   int threads = 0;  ///< 0: one per core
   bool json = false;
   bool volume = true;  ///< false (--no-volume): the trial's ε by the support search, no hull
+  bool soft_fingers = false;  ///< soft-finger contacts with torsion from the meshes (§5.6)
 };
 
 /// Declares `batch WORLD POSES.json [--approach MM] [--hand-material NAME]
 /// [--finger-material NAME] [--contact-threshold MM] [--threads N] [--hand NAME] [--no-volume]
-/// [--json]
-/// [--models-root DIR]` on `app`.
+/// [--soft-fingers] [--json] [--models-root DIR]` on `app`.
 CLI::App* AddBatchCommand(CLI::App& app, BatchCommandOptions* options);
 
 /// Runs every pose (a pose that fails is reported in its result; the batch goes on) and writes

@@ -96,6 +96,7 @@ Json BatchJson(const BatchRun& run) {
           {"object", world.bodies[run.setup.object].model->name},
           {"approach_distance", run.options.approach_distance},
           {"contact_threshold", run.setup.scene.contact_threshold()},
+          {"soft_fingers", run.soft_fingers},
           {"results", results},
           {"summary", summary}};
 }

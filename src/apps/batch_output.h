@@ -22,7 +22,8 @@ struct BatchRun {
   std::vector<motion::GraspTrialResult> results;
   std::vector<TrialReport> reports;
   int threads = 1;
-  double wall_ms = 0;  ///< the whole batch, as a user waits for it
+  double wall_ms = 0;         ///< the whole batch, as a user waits for it
+  bool soft_fingers = false;  ///< graded with soft-finger contacts (--soft-fingers)
 };
 
 /// Median of the trials' total times (ms), none for an empty batch.

@@ -165,6 +165,21 @@ TEST_F(CliBatchTest, TwoThreadsGiveTheSameGraspsAsOne) {
                 kFileStart["quaternion"][k].get<double>(), 1e-12);
 }
 
+TEST_F(CliBatchTest, SoftFingersGradeLikeTheGraspCommand) {
+  // The same pose through batch and grasp, both with soft fingers: the same quality, and soft
+  // fingers resist at least what point contacts do (their wrench set holds the point set).
+  const std::string poses = WritePoses({kFileStart});
+  const json soft =
+      RunCliJson({"batch", BarrettMug(), poses, "--approach", "100", "--soft-fingers", "--json"});
+  const json point = RunCliJson({"batch", BarrettMug(), poses, "--approach", "100", "--json"});
+  EXPECT_EQ(soft["soft_fingers"], true);
+  EXPECT_EQ(point["soft_fingers"], false);
+  ASSERT_EQ(soft["results"][0]["ok"], true) << soft["results"][0]["error"];
+  EXPECT_GE(soft["results"][0]["volume"].get<double>(),
+            point["results"][0]["volume"].get<double>());
+  EXPECT_EQ(soft["results"][0]["dofs"], point["results"][0]["dofs"]);
+}
+
 TEST_F(CliBatchTest, MaterialOptionsAreAccepted) {
   const std::string poses = WritePoses({kFileStart});
   const json batch =
