@@ -1,12 +1,17 @@
 // Forward kinematics: one robot's link poses, and a whole world with a robot mounted on a robot.
+// Inverse kinematics of the PUMA 560: the closed form, and damped least squares.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <random>
+#include <vector>
 
 #include "graspsim/io/graspit_files.h"
 #include "graspsim/io_inventor/inventor_reader.h"
+#include "graspsim/multibody/ik_solver_registry.h"
+#include "graspsim/multibody/inverse_kinematics.h"
 #include "graspsim/multibody/robot.h"
 #include "graspsim/multibody/world.h"
 
@@ -84,6 +89,68 @@ void BM_SampleWorldPoses(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SampleWorldPoses);
+
+// Poses of the PUMA's end made by forward kinematics of seeded random DOF values within the
+// limits (reachable), each with the start the solver is given: the default configuration (cold)
+// or the generating one moved by up to ±0.1 rad per DOF (warm, as when tracking a moving target).
+struct PumaTargets {
+  multibody::RobotModel puma;
+  std::vector<multibody::IkTarget> targets;
+  std::vector<multibody::RobotState> starts;
+};
+
+PumaTargets MakePumaTargets(bool warm) {
+  PumaTargets made;
+  made.puma = io::LoadRobotFile(std::filesystem::path(GRASPSIM_SOURCE_DIR) /
+                                "models/robots/Puma560/Puma560.xml");
+  std::mt19937_64 random(560);
+  std::uniform_real_distribution<double> nudge(-0.1, 0.1);
+  for (int i = 0; i < 256; ++i) {
+    multibody::RobotState state = multibody::MakeDefaultState(made.puma);
+    for (size_t d = 0; d < made.puma.dofs.size(); ++d)
+      state.dof_values[d] = std::uniform_real_distribution<double>(
+          made.puma.dofs[d].min_value, made.puma.dofs[d].max_value)(random);
+    multibody::RobotPoses poses;
+    multibody::CalcRobotPoses(made.puma, state, math::RigidTransform::Identity(), &poses);
+    multibody::IkTarget target;
+    target.X_WTarget = multibody::CalcChainEndPose(made.puma, poses, 0);
+    made.targets.push_back(target);
+    multibody::RobotState start = multibody::MakeDefaultState(made.puma);
+    if (warm)
+      for (size_t d = 0; d < made.puma.dofs.size(); ++d)
+        start.dof_values[d] =
+            std::max(made.puma.dofs[d].min_value,
+                     std::min(made.puma.dofs[d].max_value, state.dof_values[d] + nudge(random)));
+    made.starts.push_back(start);
+  }
+  return made;
+}
+
+// Arg 0: the registered closed form (SolveIk); 1: damped least squares from the default
+// configuration; 2: damped least squares from a start near the solution.
+void BM_Puma560Ik(benchmark::State& state) {
+  const PumaTargets made = MakePumaTargets(state.range(0) == 2);
+  size_t i = 0;
+  int64_t iterations = 0, failures = 0;
+  for (auto _ : state) {
+    const size_t k = i++ % made.targets.size();
+    const multibody::IkResult result =
+        state.range(0) == 0
+            ? multibody::SolveIk(made.puma, made.starts[k], math::RigidTransform::Identity(),
+                                 made.targets[k])
+            : multibody::SolveIkByDampedLeastSquares(
+                  made.puma, made.starts[k], math::RigidTransform::Identity(), made.targets[k]);
+    iterations += result.iterations;
+    failures += !result.converged;
+    benchmark::DoNotOptimize(result.dof_values.data());
+  }
+  state.SetItemsProcessed(state.iterations());  // solves
+  state.counters["iterations_per_solve"] =
+      static_cast<double>(iterations) / static_cast<double>(state.iterations());
+  state.counters["failed_fraction"] =
+      static_cast<double>(failures) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_Puma560Ik)->Arg(0)->Arg(1)->Arg(2);
 
 }  // namespace
 
