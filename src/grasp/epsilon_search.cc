@@ -23,6 +23,9 @@ constexpr double kRelativeTolerance = 1e-12;
 // A point set thinner than this (relative) in some direction is flat, as CalcAffineDimension
 // judges it from variances of 1e-20.
 constexpr double kRelativeFlatness = 1e-10;
+// A facet plane derived from its neighbours' planes is kept when it passes this close
+// (relative to the extent) to all its vertices; an eliminated plane typically does to 1e-16.
+constexpr double kDerivedResidual = 1e-14;
 // Ridge keys pack five vertex ids of 12 bits.
 constexpr int kMaxVertices = 4095;
 
@@ -80,20 +83,21 @@ struct Facet {
   Wrench normal;  // unit, pointing away from the interior point
   double offset;  // normal·w = offset on the facet: the origin's signed distance
   bool alive = true;
-  int visited = -1;  // the iteration that last tested it for visibility
+  bool exact = true;  // the plane by elimination, not derived from its neighbours'
+  int visited = -1;   // the iteration that last tested it for visibility
 };
-
-std::uint64_t RidgeKey(const Vertices& vertices, int without) {
-  std::uint64_t key = 0;
-  for (int j = 0; j < 6; ++j)
-    if (j != without) key = key << 12 | static_cast<std::uint64_t>(vertices[j]);
-  return key;
-}
 
 class InnerPolytope {
  public:
   InnerPolytope(const Support& support, double scale)
-      : support_(support), tolerance_(kRelativeTolerance * scale) {}
+      : support_(support),
+        tolerance_(kRelativeTolerance * scale),
+        residual_(kDerivedResidual * scale) {
+    facets_.reserve(4096);
+    std::vector<std::pair<double, int>> heap;
+    heap.reserve(4096);
+    queue_ = decltype(queue_)(std::greater<>(), std::move(heap));
+  }
 
   /// Seven affinely independent support points, each the farthest found off the span of those
   /// before; fewer (and the dimension they span) when the space is flat.
@@ -138,8 +142,23 @@ class InnerPolytope {
 
   /// The alive facet nearest the origin (most negative offset when the origin is outside).
   int Nearest() {
-    while (!queue_.empty() && !facets_[queue_.top().second].alive) queue_.pop();
-    return queue_.empty() ? -1 : queue_.top().second;
+    while (true) {
+      while (!queue_.empty() && !facets_[queue_.top().second].alive) queue_.pop();
+      if (queue_.empty()) return -1;
+      const int top = queue_.top().second;
+      Facet& f = facets_[top];
+      if (f.exact) return top;
+      // Its plane came from its neighbours' (AddCone): recompute it by elimination before it
+      // decides anything, and requeue it when it is no longer the nearest.
+      queue_.pop();
+      Wrench normal;
+      double offset;
+      if (!CalcPlane(f.vertices, &normal, &offset)) return -2;
+      f.normal = normal;
+      f.offset = offset;
+      f.exact = true;
+      queue_.emplace(offset, top);
+    }
   }
 
   const Facet& facet(int i) const { return facets_[i]; }
@@ -157,13 +176,12 @@ class InnerPolytope {
     if (vertex_count() >= kMaxVertices) return false;
     const int apex = vertex_count();
     vertices_.push_back(p);
-    std::vector<int> visible{seen};
+    std::vector<int>& visible = visible_;
+    visible.assign(1, seen);
     facets_[seen].visited = iteration;
     facets_[seen].alive = false;
-    struct Horizon {
-      int inside, outside, ridge;
-    };
-    std::vector<Horizon> horizon;
+    std::vector<Horizon>& horizon = horizon_;
+    horizon.clear();
     for (std::size_t i = 0; i < visible.size(); ++i) {
       const Facet& f = facets_[visible[i]];
       for (int j = 0; j < 6; ++j) {
@@ -190,15 +208,22 @@ class InnerPolytope {
     for (const Horizon& h : horizon)
       if (!facets_[h.outside].alive) return false;
 
-    ridges_.clear();
+    // Every new ridge (through the apex) must be shared by exactly two new facets: a closed
+    // polytope. Paired by an open-addressing hash table of their keys.
+    std::size_t size = 16;
+    int shift = 60;  // 64 − log2(size): the hash keeps the top bits
+    for (; size < 10 * horizon.size(); size *= 2) --shift;
+    // Entries of earlier iterations count as empty: no clearing.
+    if (table_.size() < size) table_.resize(size, Ridge{0, -1, 0, -1});
+    int unpaired = 0;
     for (const Horizon& h : horizon) {
-      Vertices cone;
-      int n = 0;
-      for (int j = 0; j < 6; ++j)
-        if (j != h.ridge) cone[n++] = facets_[h.inside].vertices[j];
-      cone[5] = apex;  // the largest id: the vertices stay ascending
       const int created = static_cast<int>(facets_.size());
-      if (!AddFacet(cone)) return false;
+      const Vertices& old = facets_[h.inside].vertices;
+      Vertices cone;
+      for (int j = 0; j < h.ridge; ++j) cone[j] = old[j];
+      for (int j = h.ridge + 1; j < 6; ++j) cone[j - 1] = old[j];
+      cone[5] = apex;  // the largest id: the vertices stay ascending
+      if (!AddCone(cone, h.inside, h.outside)) return false;
       Facet& facet = facets_[created];
       facet.visited = iteration;
       facet.neighbours[5] = h.outside;
@@ -207,20 +232,38 @@ class InnerPolytope {
       while (back < 6 && outside.neighbours[back] != h.inside) ++back;
       if (back == 6) return false;
       outside.neighbours[back] = created;
-      // The other five ridges contain the apex and are shared with other new facets.
-      for (int j = 0; j < 5; ++j) ridges_.push_back({RidgeKey(facet.vertices, j), created, j});
+      // The other five ridges contain the apex and are shared with other new facets. Their keys
+      // pack the vertices before the omitted one and those after it.
+      std::uint64_t prefix[5], suffix[7];
+      prefix[0] = 0;
+      for (int j = 0; j < 4; ++j)
+        prefix[j + 1] = prefix[j] << 12 | static_cast<std::uint64_t>(cone[j]);
+      suffix[6] = 0;
+      for (int j = 5; j >= 1; --j)
+        suffix[j] = static_cast<std::uint64_t>(cone[j]) << (12 * (5 - j)) | suffix[j + 1];
+      for (int j = 0; j < 5; ++j) {
+        const std::uint64_t key = prefix[j] << (12 * (5 - j)) | suffix[j + 1];
+        std::size_t i = (key * 0x9E3779B97F4A7C15ull) >> shift;
+        while (true) {
+          Ridge& r = table_[i];
+          if (r.iteration != iteration) {
+            r = {key, created, j, iteration};
+            ++unpaired;
+            break;
+          }
+          if (r.key == key) {
+            if (r.slot < 0) return false;  // a third facet on this ridge
+            facets_[r.facet].neighbours[r.slot] = created;
+            facets_[created].neighbours[j] = r.facet;
+            r.slot = -1;
+            --unpaired;
+            break;
+          }
+          i = (i + 1) & (size - 1);
+        }
+      }
     }
-    // Sorted, every ridge must come exactly twice: a closed polytope.
-    std::sort(ridges_.begin(), ridges_.end(),
-              [](const Ridge& a, const Ridge& b) { return a.key < b.key; });
-    for (std::size_t i = 0; i < ridges_.size(); i += 2) {
-      const Ridge& a = ridges_[i];
-      if (i + 1 == ridges_.size() || ridges_[i + 1].key != a.key) return false;
-      if (i + 2 < ridges_.size() && ridges_[i + 2].key == a.key) return false;
-      const Ridge& b = ridges_[i + 1];
-      facets_[a.facet].neighbours[a.slot] = b.facet;
-      facets_[b.facet].neighbours[b.slot] = a.facet;
-    }
+    if (unpaired != 0) return false;
     return true;
   }
 
@@ -270,38 +313,96 @@ class InnerPolytope {
     return true;
   }
 
-  /// A simplex facet with its plane; false when the simplex is degenerate.
-  bool AddFacet(const Vertices& vertices) {
-    Wrench normal;
-    if (!CalcNullVector(vertices, &normal)) return false;
-    double offset = 0;
-    for (int v : vertices) offset += normal.dot(vertices_[v]);
-    offset /= 6;
-    const double depth = offset - normal.dot(interior_);
+  /// The plane through a simplex, oriented away from the interior point; false when the simplex
+  /// is degenerate.
+  bool CalcPlane(const Vertices& vertices, Wrench* normal, double* offset) const {
+    if (!CalcNullVector(vertices, normal)) return false;
+    return Orient(vertices, normal, offset);
+  }
+
+  bool Orient(const Vertices& vertices, Wrench* normal, double* offset) const {
+    double sum = 0;
+    for (int v : vertices) sum += normal->dot(vertices_[v]);
+    sum /= 6;
+    const double depth = sum - normal->dot(interior_);
     if (std::abs(depth) <= tolerance_) return false;
     if (depth < 0) {
-      normal = -normal;
-      offset = -offset;
+      *normal = -*normal;
+      sum = -sum;
     }
-    Facet facet;
+    *offset = sum;
+    return true;
+  }
+
+  void Push(const Vertices& vertices, const Wrench& normal, double offset, bool exact) {
+    queue_.emplace(offset, static_cast<int>(facets_.size()));
+    Facet& facet = facets_.emplace_back();
     facet.vertices = vertices;
     facet.neighbours.fill(-1);
     facet.normal = normal;
     facet.offset = offset;
-    queue_.emplace(offset, static_cast<int>(facets_.size()));
-    facets_.push_back(facet);
+    facet.exact = exact;
     ++alive_;
+  }
+
+  /// A simplex facet with its plane; false when the simplex is degenerate.
+  bool AddFacet(const Vertices& vertices) {
+    Wrench normal;
+    double offset;
+    if (!CalcPlane(vertices, &normal, &offset)) return false;
+    Push(vertices, normal, offset, true);
     return true;
+  }
+
+  /// The cone from the apex (vertices[5]) over the ridge between facets inside (visible from the
+  /// apex) and outside (not). The ridge's orthogonal complement is spanned by their normals, so
+  /// the new normal is the combination of the two orthogonal to apex − ridge vertex: a few dot
+  /// products instead of an elimination. Accepted only when the plane passes through all six
+  /// vertices to kDerivedResidual of the extent; else by elimination.
+  bool AddCone(const Vertices& vertices, int inside, int outside) {
+    const Wrench& a = facets_[inside].normal;
+    const Wrench& b = facets_[outside].normal;
+    const Wrench d = vertices_[vertices[5]] - vertices_[vertices[0]];
+    Wrench normal = a.dot(d) * b - b.dot(d) * a;
+    const double length = normal.norm();
+    if (length > 0) {
+      normal /= length;
+      double low = std::numeric_limits<double>::infinity(), high = -low, sum = 0;
+      for (int v : vertices) {
+        const double value = normal.dot(vertices_[v]);
+        low = std::min(low, value);
+        high = std::max(high, value);
+        sum += value;
+      }
+      double offset = sum / 6;
+      const double depth = offset - normal.dot(interior_);
+      if (high - low <= residual_ && std::abs(depth) > tolerance_) {
+        if (depth < 0) {
+          normal = -normal;
+          offset = -offset;
+        }
+        Push(vertices, normal, offset, false);
+        return true;
+      }
+    }
+    return AddFacet(vertices);
   }
 
   struct Ridge {
     std::uint64_t key;
-    int facet, slot;
+    int facet, slot;  // slot −1: paired
+    int iteration;    // the Add that stored it
   };
+  struct Horizon {
+    int inside, outside, ridge;
+  };
+  std::vector<int> visible_;      // reused by Add
+  std::vector<Horizon> horizon_;  // reused by Add
 
   const Support& support_;
   double tolerance_;
-  std::vector<Ridge> ridges_;  // reused by Add
+  double residual_;
+  std::vector<Ridge> table_;  // reused by Add
   std::vector<Wrench> vertices_;
   Wrench interior_ = Wrench::Zero();
   std::vector<Facet> facets_;
@@ -350,6 +451,10 @@ EpsilonSearch SearchEpsilon(const std::vector<ContactWrenches>& wrenches,
   // growing there either swallows the origin or finds a direction no wrench can oppose.
   while (true) {
     const int nearest = polytope.Nearest();
+    if (nearest == -2) {
+      result.problem = "the inner polytope lost consistency through rounding";
+      return result;
+    }
     if (nearest < 0) {
       result.problem = "the inner polytope lost its facets";
       return result;
