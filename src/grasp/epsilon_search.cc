@@ -162,6 +162,12 @@ class InnerPolytope {
   }
 
   const Facet& facet(int i) const { return facets_[i]; }
+  /// An upper bound h(u) for ε found by a support query. The queue's front never lies beyond the
+  /// smallest one: some facet is at most ε away (the one the ray to the nearest boundary point of
+  /// the space leaves P through, or one the origin is beyond), and every h(u) ≥ ε. So facets
+  /// farther (by more than the tolerance, for derived planes) are never queued; they stay in P
+  /// for the visibility walks and adjacency.
+  void Bound(double upper) { bound_ = std::min(bound_, upper + tolerance_); }
   double tolerance() const { return tolerance_; }
   int vertex_count() const { return static_cast<int>(vertices_.size()); }
   int facet_count() const { return alive_; }
@@ -335,7 +341,7 @@ class InnerPolytope {
   }
 
   void Push(const Vertices& vertices, const Wrench& normal, double offset, bool exact) {
-    queue_.emplace(offset, static_cast<int>(facets_.size()));
+    if (offset <= bound_) queue_.emplace(offset, static_cast<int>(facets_.size()));
     Facet& facet = facets_.emplace_back();
     facet.vertices = vertices;
     facet.neighbours.fill(-1);
@@ -402,6 +408,7 @@ class InnerPolytope {
   const Support& support_;
   double tolerance_;
   double residual_;
+  double bound_ = std::numeric_limits<double>::infinity();
   std::vector<Ridge> table_;  // reused by Add
   std::vector<Wrench> vertices_;
   Wrench interior_ = Wrench::Zero();
@@ -462,6 +469,7 @@ EpsilonSearch SearchEpsilon(const std::vector<ContactWrenches>& wrenches,
     const Facet& facet = polytope.facet(nearest);
     const Wrench p = support.PointAlong(facet.normal);
     const double upper = facet.normal.dot(p);
+    polytope.Bound(upper);
     if (upper <= kBoundaryTolerance) {
       // No wrench has a positive component along this normal: the origin is not inside.
       return finish(facet, upper, false);
