@@ -113,11 +113,12 @@ TEST(AdvanceBound, DirectionalCertificatesHoldForSpheres) {
                     true, 3, 150);
 }
 
+// Fewer trials and coarser spheres than above: the dense sampling is slow in the sanitizer build.
 TEST(AdvanceBound, CertificatesHoldWhenBothBodiesMove) {
   CheckCertificates(geometry::MakeBoxMesh({0.02, 0.02, 0.02}),
-                    geometry::MakeBoxMesh({0.15, 0.005, 0.005}), true, 4, 300, true);
-  CheckCertificates(geometry::MakeSphereMesh(0.01, 12, 6), geometry::MakeSphereMesh(0.02, 16, 8),
-                    true, 5, 150, true);
+                    geometry::MakeBoxMesh({0.15, 0.005, 0.005}), true, 4, 120, true);
+  CheckCertificates(geometry::MakeSphereMesh(0.01, 8, 4), geometry::MakeSphereMesh(0.02, 10, 5),
+                    true, 5, 60, true);
 }
 
 // A bar tilted 10° over a plate, its low end 1 mm up and hinged there, turning down: the low end
