@@ -5,27 +5,6 @@
 
 namespace graspsim::cli {
 
-namespace {
-
-/// The model of collision body `body`: a world body, a robot's palm or link, or a mount piece.
-const multibody::BodyModel* ModelOf(const motion::Scene& scene, int body) {
-  const collision::BodyRef& ref = scene.collision().ref(body);
-  const multibody::WorldModel& world = scene.world();
-  switch (ref.kind) {
-    case collision::BodyRef::Kind::kWorldBody:
-      return world.bodies.at(ref.index).model.get();
-    case collision::BodyRef::Kind::kRobotPalm:
-      return &world.robots.at(ref.index).model->palm;
-    case collision::BodyRef::Kind::kRobotLink:
-      return &world.robots.at(ref.index).model->chains.at(ref.chain).links.at(ref.link).body;
-    case collision::BodyRef::Kind::kMount:
-      return world.connections.at(ref.index).mount.get();
-  }
-  return nullptr;
-}
-
-}  // namespace
-
 motion::TrialQualityHook MakeTrialQualityHook(int object, bool volume, bool soft_fingers) {
   return
       [object, volume, soft_fingers](const motion::Scene& scene, motion::GraspTrialResult* result) {
@@ -42,7 +21,7 @@ motion::TrialQualityHook MakeTrialQualityHook(int object, bool volume, bool soft
             std::vector<grasp::TouchingBody> fingers;
             for (const collision::Contact& contact : result->object_contacts)
               fingers.push_back(
-                  {ModelOf(scene, contact.other), result->X_WCollisionBody.at(contact.other)});
+                  {&scene.body_model(contact.other), result->X_WCollisionBody.at(contact.other)});
             grasp = grasp::ObjectGraspFromContacts(result->object_contacts, model, X_WB, fingers,
                                                    grasp::SoftFingerOptions{});
           } else {

@@ -94,6 +94,7 @@ Scene::Scene(multibody::World world) : world_(std::move(world)), collision_(worl
     for (int b = 0; b < bodies; ++b)
       if (carries_[r][b]) carried_[r].push_back(b);
 
+  body_model_.resize(bodies);
   mesh_radius_.resize(bodies);
   for (int b = 0; b < bodies; ++b) {
     const BodyRef& ref = collision_.ref(b);
@@ -112,6 +113,7 @@ Scene::Scene(multibody::World world) : world_(std::move(world)), collision_(worl
         body = model.connections[ref.index].mount.get();
         break;
     }
+    body_model_[b] = body;
     mesh_radius_[b] = MaxNorm(*body->mesh);
   }
 }

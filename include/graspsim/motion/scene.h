@@ -35,6 +35,8 @@ class Scene {
   /// Whether collision body b is carried by robot r's base.
   bool carries(int robot, int body) const { return carries_.at(robot).at(body); }
 
+  /// What collision body b is: a world body, a robot's palm or link, or a mount piece.
+  const multibody::BodyModel& body_model(int body) const { return *body_model_.at(body); }
   /// Farthest point of collision body b's mesh from its own frame origin (m).
   double mesh_radius(int body) const { return mesh_radius_.at(body); }
   /// How joint j of chain c (j ≤ the link's last joint) moves the points of link l of robot r,
@@ -58,6 +60,7 @@ class Scene {
   std::vector<std::vector<std::vector<int>>> link_body_;
   std::vector<std::vector<int>> carried_;
   std::vector<std::vector<bool>> carries_;
+  std::vector<const multibody::BodyModel*> body_model_;  // held by world_'s shared models
   std::vector<double> mesh_radius_;
   std::vector<std::vector<std::vector<std::vector<JointMotion>>>> joint_motions_;  // [r][c][l][j]
 };
