@@ -4,20 +4,13 @@ namespace graspsim::motion {
 
 std::vector<grasp::HandContact> HandContactsOf(
     const Scene& scene, int hand, const std::vector<collision::Contact>& object_contacts) {
-  const auto& model = *scene.world().robots.at(hand).model;
   std::vector<grasp::HandContact> out;
   for (const auto& contact : object_contacts) {
-    if (contact.other == scene.palm_body(hand)) {
+    const collision::BodyRef& ref = scene.collision().ref(contact.other);
+    if (ref.kind == collision::BodyRef::Kind::kRobotPalm && ref.index == hand)
       out.push_back({contact, {-1, 0}});
-      continue;
-    }
-    bool found = false;
-    for (int c = 0; c < static_cast<int>(model.chains.size()) && !found; ++c)
-      for (int l = 0; l < static_cast<int>(model.chains[c].links.size()) && !found; ++l)
-        if (scene.link_body(hand, c, l) == contact.other) {
-          out.push_back({contact, {c, l}});
-          found = true;
-        }
+    else if (ref.kind == collision::BodyRef::Kind::kRobotLink && ref.index == hand)
+      out.push_back({contact, {ref.chain, ref.link}});
   }
   return out;
 }
