@@ -6,7 +6,8 @@ graspsim_add_layer(geometry
   PUBLIC_DEPS graspsim::math)
 graspsim_add_layer(multibody
   SOURCES multibody/material.cc multibody/robot.cc multibody/world.cc multibody/jacobian.cc
-          multibody/inverse_kinematics.cc multibody/puma560_ik.cc multibody/ik_solver_registry.cc
+          multibody/inverse_kinematics.cc multibody/internal_damped_least_squares.cc
+          multibody/platform_kinematics.cc multibody/puma560_ik.cc multibody/ik_solver_registry.cc
   PUBLIC_DEPS graspsim::geometry)
 graspsim_add_layer(io
   SOURCES io/mesh_reader_registry.cc io/off_reader.cc io/assimp_reader.cc

@@ -6,10 +6,9 @@
 #include <random>
 #include <string>
 
-#include <Eigen/Cholesky>
-
 #include "graspsim/common/error.h"
 #include "graspsim/multibody/jacobian.h"
+#include "multibody/internal_damped_least_squares.h"
 
 namespace graspsim::multibody {
 namespace {
@@ -28,24 +27,11 @@ void CheckTarget(const RobotModel& model, const IkTarget& target) {
     throw InputError(Where(model), "inverse kinematics target is not finite");
 }
 
-// The rotation vector (axis × angle, angle in [0, π]) of R: through the quaternion, which stays
-// accurate near 0 and π where acos of the trace does not.
-math::Vector3 RotationVector(const math::Matrix3& R) {
-  math::Quaternion q(R);
-  if (q.w() < 0) q.coeffs() = -q.coeffs();
-  const double s = q.vec().norm();
-  if (s < 1e-300) return math::Vector3::Zero();
-  return q.vec() * (2 * std::atan2(s, q.w()) / s);
-}
-
-// The error of one configuration, as the least squares sees it and as the result reports it.
+// A configuration's poses and its error, as the least squares sees it and as results report it.
 struct Evaluation {
   RobotPoses poses;
   math::Vector3 p_WTool = math::Vector3::Zero();
-  Eigen::VectorXd e;  // [weight · rotation vector;] position difference, world frame
-  double position_error = 0;
-  double orientation_error = 0;
-  double cost = 0;  // |e|²
+  internal::IkResidual residual;
 };
 
 void Evaluate(const RobotModel& model, const RobotState& state, const math::RigidTransform& X_WPalm,
@@ -54,27 +40,11 @@ void Evaluate(const RobotModel& model, const RobotState& state, const math::Rigi
   const math::RigidTransform X_WTool =
       CalcChainEndPose(model, out->poses, target.chain) * target.X_EndTool;
   out->p_WTool = X_WTool.translation();
-  const math::Vector3 dp = target.X_WTarget.translation() - out->p_WTool;
-  out->position_error = dp.norm();
-  if (target.position_only) {
-    out->e = dp;
-    out->orientation_error = 0;
-  } else {
-    const math::Vector3 dr =
-        RotationVector(target.X_WTarget.linear() * X_WTool.linear().transpose());
-    out->e.resize(6);
-    out->e << weight * dr, dp;
-    out->orientation_error = dr.norm();
-  }
-  out->cost = out->e.squaredNorm();
+  internal::CalcPoseResidual(target.X_WTarget, X_WTool, weight, target.position_only,
+                             &out->residual);
 }
 
-bool Converged(const Evaluation& eval, const IkOptions& options) {
-  return eval.position_error <= options.position_tolerance &&
-         eval.orientation_error <= options.orientation_tolerance;
-}
-
-// The chain's length scale: how far its joints reach, for weighing rotation against position.
+// The chain length scale: how far its joints reach, for weighing rotation against position.
 double ChainLength(const ChainModel& chain) {
   double length = 0;
   for (const JointModel& joint : chain.joints)
@@ -82,89 +52,73 @@ double ChainLength(const ChainModel& chain) {
   return std::max(length, 1e-3);
 }
 
-struct Attempt {
-  std::vector<double> dof_values;
-  Evaluation eval;
-  int iterations = 0;
-};
+// The tool of one chain over the DOFs that move it.
+class ChainIkProblem final : public internal::IkProblem {
+ public:
+  ChainIkProblem(const RobotModel& model, const RobotState& state,
+                 const math::RigidTransform& X_WPalm, const IkTarget& target, double weight,
+                 std::vector<int> active)
+      : model_(model),
+        state_(state),
+        X_WPalm_(X_WPalm),
+        target_(target),
+        weight_(weight),
+        active_(std::move(active)),
+        end_{target.chain, static_cast<int>(model.chains[target.chain].links.size()) - 1} {}
 
-// One Levenberg–Marquardt descent from `start` (already within the limits).
-Attempt Descend(const RobotModel& model, const RobotState& state,
-                const math::RigidTransform& X_WPalm, const IkTarget& target,
-                const IkOptions& options, double weight, const std::vector<int>& active,
-                const std::vector<double>& start) {
-  const LinkRef end{target.chain, static_cast<int>(model.chains[target.chain].links.size()) - 1};
-  const int n = static_cast<int>(active.size());
-  RobotState current = state;
-  current.dof_values = start;
-  Attempt attempt;
-  Evaluate(model, current, X_WPalm, target, weight, &attempt.eval);
-  RobotState trial = current;
-  Evaluation trial_eval;
-  double mu = 1e-3;
-  bool need_jacobian = true;
-  Eigen::MatrixXd J;
-  while (attempt.iterations < options.max_iterations && !Converged(attempt.eval, options)) {
-    if (need_jacobian) {
-      const Jacobian J6 =
-          CalcDofJacobian(model, current, attempt.eval.poses, end, attempt.eval.p_WTool);
-      J.resize(target.position_only ? 3 : 6, n);
-      for (int k = 0; k < n; ++k) {
-        if (target.position_only) {
-          J.col(k) = J6.col(active[k]).tail<3>();
-        } else {
-          J.col(k).head<3>() = weight * J6.col(active[k]).head<3>();
-          J.col(k).tail<3>() = J6.col(active[k]).tail<3>();
-        }
-      }
-      need_jacobian = false;
-    }
-    // A DOF at a limit that the steepest descent would push through is held there: the
-    // projected step keeps the rest of the solve free of a DOF that cannot follow.
-    const Eigen::VectorXd g = J.transpose() * attempt.eval.e;
-    std::vector<int> free;
+  int variable_count() const override { return static_cast<int>(active_.size()); }
+  double lower(int k) const override { return model_.dofs[active_[k]].min_value; }
+  double upper(int k) const override { return model_.dofs[active_[k]].max_value; }
+
+  void Evaluate(const std::vector<double>& x, internal::IkResidual* residual) override {
+    EvaluateAt(x);
+    *residual = evaluation_.residual;
+  }
+
+  void CalcJacobian(const std::vector<double>& x, Eigen::MatrixXd* J) override {
+    // The descent asks right after evaluating the same point: its poses are still here.
+    if (x != evaluated_x_) EvaluateAt(x);
+    const Jacobian J6 =
+        CalcDofJacobian(model_, state_, evaluation_.poses, end_, evaluation_.p_WTool);
+    const int n = variable_count();
+    J->resize(target_.position_only ? 3 : 6, n);
     for (int k = 0; k < n; ++k) {
-      const DofModel& dof = model.dofs[active[k]];
-      const double x = current.dof_values[active[k]];
-      const bool held = (x <= dof.min_value && g[k] < 0) || (x >= dof.max_value && g[k] > 0);
-      if (!held) free.push_back(k);
-    }
-    if (free.empty()) break;  // every DOF pushes against a limit: a constrained minimum
-    const int m = static_cast<int>(free.size());
-    Eigen::MatrixXd Jf(J.rows(), m);
-    for (int k = 0; k < m; ++k) Jf.col(k) = J.col(free[k]);
-    Eigen::MatrixXd A = Jf.transpose() * Jf;
-    const double scale = std::max(A.diagonal().maxCoeff(), 1e-300);
-    // Marquardt's scaling (damping in proportion to each DOF's own curvature) keeps the step
-    // independent of units (radians against metres), with a floor for a DOF that does nothing.
-    for (int k = 0; k < m; ++k) A(k, k) += mu * std::max(A(k, k), 1e-12 * scale);
-    const Eigen::VectorXd dx = A.ldlt().solve(Jf.transpose() * attempt.eval.e);
-    trial.dof_values = current.dof_values;
-    double moved = 0;
-    for (int k = 0; k < m; ++k) {
-      const int d = active[free[k]];
-      const DofModel& dof = model.dofs[d];
-      const double x =
-          std::max(dof.min_value, std::min(dof.max_value, trial.dof_values[d] + dx[k]));
-      moved = std::max(moved, std::abs(x - trial.dof_values[d]));
-      trial.dof_values[d] = x;
-    }
-    ++attempt.iterations;
-    if (!(moved > 1e-15)) break;  // no step left to take (NaN included)
-    Evaluate(model, trial, X_WPalm, target, weight, &trial_eval);
-    if (trial_eval.cost < attempt.eval.cost) {
-      std::swap(current, trial);
-      std::swap(attempt.eval, trial_eval);
-      mu = std::max(mu / 3, 1e-12);
-      need_jacobian = true;
-    } else {
-      mu *= 4;
-      if (mu > 1e12) break;  // no descent even for a tiny step: a local minimum
+      if (target_.position_only) {
+        J->col(k) = J6.col(active_[k]).tail<3>();
+      } else {
+        J->col(k).head<3>() = weight_ * J6.col(active_[k]).head<3>();
+        J->col(k).tail<3>() = J6.col(active_[k]).tail<3>();
+      }
     }
   }
-  attempt.dof_values = current.dof_values;
-  return attempt;
-}
+
+  /// Every DOF of the robot for the chain's DOFs at x.
+  std::vector<double> DofValues(const std::vector<double>& x) {
+    Configure(x);
+    return state_.dof_values;
+  }
+
+ private:
+  void EvaluateAt(const std::vector<double>& x) {
+    Configure(x);
+    multibody::Evaluate(model_, state_, X_WPalm_, target_, weight_, &evaluation_);
+    evaluated_x_ = x;
+  }
+
+  void Configure(const std::vector<double>& x) {
+    for (size_t k = 0; k < active_.size(); ++k) state_.dof_values[active_[k]] = x[k];
+  }
+
+  const RobotModel& model_;
+  RobotState state_;
+  math::RigidTransform X_WPalm_;
+  const IkTarget& target_;
+  double weight_;
+  std::vector<int> active_;
+  LinkRef end_;
+  Evaluation evaluation_;
+  std::vector<double> evaluated_x_;
+};
 
 std::string Meters(double value) {
   char text[64];
@@ -183,8 +137,8 @@ void CalcIkError(const RobotModel& model, const RobotState& state,
   ValidateState(model, configured);
   Evaluation eval;
   Evaluate(model, configured, X_WPalm, target, 1, &eval);
-  *position_error = eval.position_error;
-  *orientation_error = eval.orientation_error;
+  *position_error = eval.residual.position_error;
+  *orientation_error = eval.residual.orientation_error;
 }
 
 IkResult SolveIkByDampedLeastSquares(const RobotModel& model, const RobotState& state,
@@ -206,35 +160,20 @@ IkResult SolveIkByDampedLeastSquares(const RobotModel& model, const RobotState& 
         C.block(first, d, chain.joints.size(), 1).cwiseAbs().maxCoeff() > 0)
       active.push_back(d);
 
-  auto clamp = [&](int d, double x) {
-    return std::max(model.dofs[d].min_value, std::min(model.dofs[d].max_value, x));
-  };
-  std::vector<double> start = state.dof_values;
-  for (int d : active) start[d] = clamp(d, start[d]);
-
+  ChainIkProblem problem(model, state, X_WPalm, target, weight, active);
+  std::vector<double> start(active.size());
+  for (size_t k = 0; k < active.size(); ++k) start[k] = state.dof_values[active[k]];
   std::mt19937_64 random(options.seed);
-  Attempt best;
-  int iterations = 0;
-  for (int run = 0; run <= std::max(options.restarts, 0); ++run) {
-    if (run > 0)
-      for (int d : active) {
-        std::uniform_real_distribution<double> value(model.dofs[d].min_value,
-                                                     model.dofs[d].max_value);
-        start[d] = clamp(d, value(random));
-      }
-    Attempt attempt = Descend(model, state, X_WPalm, target, options, weight, active, start);
-    iterations += attempt.iterations;
-    const bool better = run == 0 || attempt.eval.cost < best.eval.cost;
-    if (better) best = std::move(attempt);
-    if (Converged(best.eval, options)) break;
-  }
+  const internal::Descent best = internal::DescendWithRestarts(
+      problem, start, options.restarts, &random,
+      {options.position_tolerance, options.orientation_tolerance, options.max_iterations});
 
   IkResult result;
-  result.converged = Converged(best.eval, options);
-  result.dof_values = best.dof_values;
-  result.position_error = best.eval.position_error;
-  result.orientation_error = best.eval.orientation_error;
-  result.iterations = iterations;
+  result.converged = best.converged;
+  result.dof_values = problem.DofValues(best.x);
+  result.position_error = best.residual.position_error;
+  result.orientation_error = best.residual.orientation_error;
+  result.iterations = best.iterations;
   result.solver = "damped least squares";
   if (!result.converged)
     result.reason =
