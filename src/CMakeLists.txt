@@ -41,7 +41,7 @@ graspsim_add_layer(grasp
 find_package(Threads REQUIRED)
 graspsim_add_layer(motion
   SOURCES motion/scene.cc motion/advancement.cc motion/body_motion.cc motion/dof_motion.cc
-          motion/grasp_trial.cc motion/trial_grasp_kinematics.cc
+          motion/grasp_trial.cc motion/trial_grasp_kinematics.cc motion/reachability.cc
   PUBLIC_DEPS graspsim::grasp
   PRIVATE_DEPS Threads::Threads)
 

@@ -1,6 +1,7 @@
 // Rigid motion of a robot base (with everything mounted on it) or a world body to first contact.
 #include <cmath>
 
+#include "graspsim/multibody/platform_kinematics.h"
 #include "motion/internal_advancement.h"
 
 namespace graspsim::motion {
@@ -95,6 +96,63 @@ MotionResult MoveRigidly(const Scene& scene, SceneState* state, const std::vecto
   return result;
 }
 
+// A mounted robot's base follows the path through its parent's inverse kinematics: waypoints
+// no farther apart than kWaypointStep and kWaypointTurn (GraspIt!'s 5 mm and 5° steps of a
+// move), each solved from the last (tracking), and the parent's DOFs driven in a straight line
+// between them by the DOF motion, which stops at first contact with its per-joint rules.
+MotionResult MoveMountedRobotTo(const Scene& scene, SceneState* state, int robot,
+                                const RigidTransform& X_WTarget, const MotionOptions& options) {
+  constexpr double kWaypointStep = 5e-3;                   // m
+  constexpr double kWaypointTurn = 0.0872664625997164788;  // rad: 5°
+  const auto& world = scene.world();
+  const std::string& name = world.robots[robot].model->name;
+  multibody::PlatformIkOptions ik;
+  ik.levels = 1;
+  if (!X_WTarget.matrix().allFinite())
+    return {MotionStatus::kRefused, 0, "the target pose of " + name + " is not finite", 0, 0};
+  // The end first: a target out of the arm's reach is refused before anything moves.
+  const auto end = multibody::SolvePlatformIk(world, state->world, robot, X_WTarget, ik);
+  if (!end.converged)
+    return {MotionStatus::kRefused, 0,
+            "robot " + name + " is mounted and its parent cannot put it there: " + end.reason, 0,
+            0};
+  const int parent = end.carriers.front().robot;
+  const RigidPath path(state->poses.robots[robot].X_WPalm, X_WTarget);
+  const int waypoints =
+      std::max(1, static_cast<int>(std::ceil(
+                      std::max(path.v_W.norm() / kWaypointStep, path.w_W.norm() / kWaypointTurn))));
+  MotionResult result;
+  for (int k = 1; k <= waypoints; ++k) {
+    const auto solution =
+        k == waypoints
+            ? multibody::SolvePlatformIk(world, state->world, robot, X_WTarget, ik)
+            : multibody::SolvePlatformIk(world, state->world, robot,
+                                         path.At(static_cast<double>(k) / waypoints), ik);
+    if (!solution.converged) {
+      result.status = MotionStatus::kRefused;
+      result.message = "the parent of " + name + " cannot follow the path beyond " +
+                       std::to_string(result.fraction) + " of it: " + solution.reason;
+      return result;
+    }
+    const auto& current = state->world.robots[parent].dof_values;
+    const auto& targets = solution.carriers.front().dof_values;
+    std::vector<double> rates(targets.size());
+    for (size_t d = 0; d < targets.size(); ++d) rates[d] = std::abs(targets[d] - current[d]);
+    const MotionResult step = MoveDofsToContact(scene, state, parent, targets, rates, options);
+    result.distance_queries += step.distance_queries;
+    result.steps += step.steps;
+    result.fraction = (k - 1 + step.fraction) / waypoints;
+    if (step.status != MotionStatus::kReached) {
+      result.status = step.status;
+      result.message = step.message;
+      return result;
+    }
+  }
+  result.status = MotionStatus::kReached;
+  result.fraction = 1;
+  return result;
+}
+
 }  // namespace
 
 const char* ToString(MotionStatus status) {
@@ -120,11 +178,7 @@ MotionResult MoveRobotTo(const Scene& scene, SceneState* state, int robot,
   if (robot < 0 || robot >= static_cast<int>(scene.world().robots.size()))
     return {MotionStatus::kRefused, 0, "no robot " + std::to_string(robot), 0, 0};
   if (scene.world().FindParentConnection(robot))
-    return {MotionStatus::kRefused, 0,
-            "robot " + scene.world().robots[robot].model->name +
-                " is mounted on another robot: its base moves through the parent's inverse "
-                "kinematics",
-            0, 0};
+    return MoveMountedRobotTo(scene, state, robot, X_WTarget, options);
   const int n = scene.collision().body_count();
   std::vector<bool> carried(n, false);
   for (int b : scene.carried_bodies(robot)) carried[b] = true;
@@ -161,7 +215,7 @@ MotionResult ApproachToContact(const Scene& scene, SceneState* state, int robot,
   if (robot < 0 || robot >= static_cast<int>(scene.world().robots.size()))
     return {MotionStatus::kRefused, 0, "no robot " + std::to_string(robot), 0, 0};
   const auto& model = *scene.world().robots[robot].model;
-  const RigidTransform& X_WPalm = state->world.X_WRobot[robot];
+  const RigidTransform& X_WPalm = state->poses.robots[robot].X_WPalm;
   RigidTransform X_WTarget = X_WPalm;
   X_WTarget.translation() += X_WPalm.linear() * model.approach.direction_Palm * distance;
   return MoveRobotTo(scene, state, robot, X_WTarget, options);

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <thread>
 
+#include "graspsim/multibody/platform_kinematics.h"
+
 namespace graspsim::motion {
 namespace {
 
@@ -47,7 +49,7 @@ GraspTrialResult RunGraspTrial(const Scene& scene, int hand, int object, const H
     result.dof_values = state->world.robots[hand].dof_values;
     result.joint_values = multibody::CalcJointValues(model, state->world.robots[hand]);
     result.breakaway = state->world.robots[hand].breakaway;
-    result.X_WPalm = state->world.X_WRobot[hand];
+    result.X_WPalm = state->poses.robots[hand].X_WPalm;
     result.X_WCollisionBody = state->X_WBody;
     if (result.ok && options.evaluate_quality) {
       const auto t = std::chrono::steady_clock::now();
@@ -68,27 +70,30 @@ GraspTrialResult RunGraspTrial(const Scene& scene, int hand, int object, const H
                     " is outside its range [" + std::to_string(dof.min_value) + ", " +
                     std::to_string(dof.max_value) + "]");
   }
-  state->world.X_WRobot[hand] = pose.X_WPalm;
+  // A mounted hand is put there by its parent's inverse kinematics (the parent alone, as a
+  // move of the hand would).
+  const multibody::BaseMoveResult placed =
+      multibody::SetRobotBasePose(scene.world(), &state->world, hand, pose.X_WPalm);
+  if (!placed.moved) return finish(placed.reason);
   UpdatePoses(scene, state);
-  if (const auto* mount = scene.world().FindParentConnection(hand)) {
-    // A mounted hand sits where its arm puts it; moving it there needs the arm's inverse
-    // kinematics, which does not exist yet.
-    const auto& X_WPalm = state->poses.robots[hand].X_WPalm;
-    const double turn =
-        (X_WPalm.linear().transpose() * pose.X_WPalm.linear() - math::Matrix3::Identity()).norm();
-    if (turn > 1e-9 || (X_WPalm.translation() - pose.X_WPalm.translation()).norm() > 1e-9)
-      return finish("hand " + model.name + " is mounted on " +
-                    scene.world().robots[mount->parent_robot].model->name +
-                    ": it can only be placed through the arm's inverse kinematics");
-  }
   state->contacts.clear();
   const int n = scene.collision().body_count();
   std::vector<bool> carried(n, false);
   for (int b : scene.carried_bodies(hand)) carried[b] = true;
-  for (const auto& [a, b] : FindCollisions(scene, *state))
-    if (carried[a] != carried[b])
-      return finish("the hand starts in collision with " +
-                    scene.collision().name(carried[a] ? b : a));
+  // What the placement moved: the hand, and the arm that carries it.
+  const auto carriers = multibody::CalcCarriers(scene.world(), hand);
+  std::vector<bool> moved(n, false);
+  for (int b : scene.carried_bodies(carriers.empty() ? hand : carriers.front().robot))
+    moved[b] = true;
+  for (const auto& [a, b] : FindCollisions(scene, *state)) {
+    if (!(moved[a] || moved[b]) || (carried[a] && carried[b])) continue;
+    const int mover = carried[a] ? a : carried[b] ? b : moved[a] ? a : b;
+    const int other = mover == a ? b : a;
+    if (carried[mover])
+      return finish("the hand starts in collision with " + scene.collision().name(other));
+    return finish("the arm that carries the hand starts in collision: " +
+                  scene.collision().name(mover) + " with " + scene.collision().name(other));
+  }
   FindAllContacts(scene, state);
 
   if (options.approach_distance > 0) {

@@ -54,8 +54,11 @@ class PlatformIkProblem final : public internal::IkProblem {
   };
 
   PlatformIkProblem(std::vector<Level> levels, const math::RigidTransform& X_WTop,
-                    const math::RigidTransform& X_WTarget)
-      : levels_(std::move(levels)), X_WTop_(X_WTop), X_WTarget_(X_WTarget) {
+                    const math::RigidTransform& X_WTarget, bool position_only)
+      : levels_(std::move(levels)),
+        X_WTop_(X_WTop),
+        X_WTarget_(X_WTarget),
+        position_only_(position_only) {
     double reach = 0;
     for (Level& level : levels_) {
       level.first = static_cast<int>(bounds_.size());
@@ -71,21 +74,25 @@ class PlatformIkProblem final : public internal::IkProblem {
   double upper(int k) const override { return bounds_[k].second; }
 
   void Evaluate(const std::vector<double>& x, internal::IkResidual* residual) override {
-    internal::CalcPoseResidual(X_WTarget_, Place(x), weight_, false, residual);
+    internal::CalcPoseResidual(X_WTarget_, Place(x), weight_, position_only_, residual);
   }
 
   void CalcJacobian(const std::vector<double>& x, Eigen::MatrixXd* J) override {
     // The descent asks right after evaluating the same point: the levels' poses are still set.
     if (x != placed_x_) Place(x);
     const math::Vector3 p_W = X_WPlaced_.translation();
-    J->resize(6, variable_count());
+    J->resize(position_only_ ? 3 : 6, variable_count());
     for (const Level& level : levels_) {
       const LinkRef end{level.chain,
                         static_cast<int>(level.model->chains[level.chain].links.size()) - 1};
       const Jacobian J6 = CalcDofJacobian(*level.model, level.state, level.poses, end, p_W);
       for (size_t k = 0; k < level.dofs.size(); ++k) {
-        J->col(level.first + k).head<3>() = weight_ * J6.col(level.dofs[k]).head<3>();
-        J->col(level.first + k).tail<3>() = J6.col(level.dofs[k]).tail<3>();
+        if (position_only_) {
+          J->col(level.first + k) = J6.col(level.dofs[k]).tail<3>();
+        } else {
+          J->col(level.first + k).head<3>() = weight_ * J6.col(level.dofs[k]).head<3>();
+          J->col(level.first + k).tail<3>() = J6.col(level.dofs[k]).tail<3>();
+        }
       }
     }
   }
@@ -110,6 +117,7 @@ class PlatformIkProblem final : public internal::IkProblem {
   std::vector<Level> levels_;  // top carrier first
   math::RigidTransform X_WTop_;
   math::RigidTransform X_WTarget_;
+  bool position_only_ = false;
   std::vector<std::pair<double, double>> bounds_;
   double weight_ = 1;
   std::vector<double> placed_x_;
@@ -141,7 +149,8 @@ PlatformIkResult SolveTogether(const WorldModel& model, const WorldState& state,
     stack.push_back(std::move(level));
   }
   const int top = carriers[levels - 1].robot;
-  PlatformIkProblem problem(std::move(stack), poses.robots[top].X_WPalm, X_WBase);
+  PlatformIkProblem problem(std::move(stack), poses.robots[top].X_WPalm, X_WBase,
+                            options.position_only);
   std::mt19937_64 random(options.ik.seed);
   const internal::Descent best = internal::DescendWithRestarts(
       problem, start, options.ik.restarts, &random,
@@ -159,12 +168,18 @@ PlatformIkResult SolveTogether(const WorldModel& model, const WorldState& state,
   for (int i = 0; i < levels; ++i)
     result.carriers.push_back(
         {carriers[i].robot, problem.levels()[levels - 1 - i].state.dof_values});
+  std::string names;
+  for (int i = 0; i < levels; ++i)
+    names += (i == 0            ? ""
+              : i + 1 == levels ? " and "
+                                : ", ") +
+             model.robots[carriers[i].robot].model->name;
   if (!result.converged)
-    result.reason =
-        "out of reach of " + std::to_string(levels) +
-        " carrying robots within their DOF limits: the closest configuration found is " +
-        Number(result.position_error) + " m and " + Number(result.orientation_error) +
-        " rad away (" + std::to_string(std::max(options.ik.restarts, 0) + 1) + " starts)";
+    result.reason = "out of reach of " + names +
+                    " together within their DOF limits: the closest configuration found is " +
+                    Number(result.position_error) + " m and " + Number(result.orientation_error) +
+                    " rad away (" + std::to_string(std::max(options.ik.restarts, 0) + 1) +
+                    " starts)";
   return result;
 }
 
@@ -205,6 +220,7 @@ PlatformIkResult SolvePlatformIk(const WorldModel& model, const WorldState& stat
   target.chain = parent.chain;
   target.X_WTarget = X_WBase;
   target.X_EndTool = parent.X_EndChild;
+  target.position_only = options.position_only;
   const IkResult alone = SolveIk(parent_model, state.robots[parent.robot],
                                  poses.robots[parent.robot].X_WPalm, target, options.ik);
   result.converged = alone.converged;
@@ -221,7 +237,6 @@ PlatformIkResult SolvePlatformIk(const WorldModel& model, const WorldState& stat
   PlatformIkResult together =
       SolveTogether(model, state, poses, carriers, levels, X_WBase, options);
   together.iterations += result.iterations;
-  if (!together.converged) together.reason = result.reason + "; " + together.reason;
   return together;
 }
 

@@ -43,8 +43,12 @@ struct MotionOptions {
   int friction_edges = 8;
 };
 
-/// Moves robot r's base (a root robot; everything mounted on it follows) from its pose toward
-/// X_WTarget (translation linear, rotation by slerp) and stops at the first contact.
+/// Moves robot r's base from its pose toward X_WTarget (translation linear, rotation by slerp)
+/// and stops at the first contact; everything mounted on it follows. A robot mounted on another
+/// moves through its parent's inverse kinematics (multibody/platform_kinematics.h, the parent
+/// alone): the path is solved at waypoints 5 mm / 5° apart and the parent's DOFs move straight
+/// between them with MoveDofsToContact's stop rules; a target (or a waypoint) out of the
+/// parent's reach is kRefused, before anything moves when it is the target.
 MotionResult MoveRobotTo(const Scene& scene, SceneState* state, int robot,
                          const math::RigidTransform& X_WTarget, const MotionOptions& options = {});
 

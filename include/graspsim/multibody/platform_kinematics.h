@@ -32,6 +32,8 @@ struct PlatformIkOptions {
   /// (GraspIt!'s rule, Robot::setTran); more let the robots that carry the parent move too when
   /// the parent alone cannot reach. Values above the tree's depth mean every carrier.
   int levels = 1;
+  /// Match the base origin only; the rotation of the target is ignored.
+  bool position_only = false;
 };
 
 /// DOF values of one carrier.

@@ -151,18 +151,36 @@ TEST_F(SampleBarrett, ClosesOnThePlannerMugWithAtLeastTwoFingers) {
   EXPECT_GE(FingersTouching(scene, state, 0, 0).size(), 2u);
 }
 
-TEST(GraspTrial, RefusesToPlaceAHandMountedOnAnArm) {
+TEST(GraspTrial, PlacesAndApproachesWithAHandMountedOnAnArmThroughTheArmsKinematics) {
   Scene scene(
       io::LoadWorldFile(graspsim::testing::SourceDir() / "worlds/barrett_glass_dynamics.xml"));
   auto state = MakeSceneState(scene, scene.initial_state());
-  HandPose pose;  // the identity: not where the Puma holds the Barrett
-  const auto result = RunGraspTrial(scene, 1, 3, pose, {}, &state);
+  const math::RigidTransform X_WHeld = state.poses.robots[1].X_WPalm;
+  HandPose pose;
+  pose.X_WPalm = X_WHeld;
+  pose.X_WPalm.translation().x() += 3;  // far beyond the PUMA's reach
+  auto result = RunGraspTrial(scene, 1, 3, pose, {}, &state);
   EXPECT_FALSE(result.ok);
-  EXPECT_NE(result.error.find("is mounted on Puma560"), std::string::npos) << result.error;
-  // Where the arm holds it, the trial runs (auto-grasp only: no approach without the arm's IK).
-  pose.X_WPalm = state.poses.robots[1].X_WPalm;
-  pose.dofs = scene.initial_state().robots[1].dof_values;
-  EXPECT_TRUE(RunGraspTrial(scene, 1, 3, pose, {}, &state).ok);
+  EXPECT_NE(result.error.find("Puma560"), std::string::npos) << result.error;
+
+  // Backed off 30 mm along the approach direction and approached again: the arm carries the
+  // hand down the approach line until the fingers meet the glass.
+  const auto& hand = *scene.world().robots[1].model;
+  const math::Vector3 approach_W = X_WHeld.linear() * hand.approach.direction_Palm;
+  pose.X_WPalm = X_WHeld;
+  pose.X_WPalm.translation() -= 0.03 * approach_W;
+  GraspTrialOptions options;
+  options.approach_distance = 0.1;
+  result = RunGraspTrial(scene, 1, 3, pose, options, &state);
+  ASSERT_TRUE(result.ok) << result.error;
+  EXPECT_EQ(result.approach, MotionStatus::kContact);
+  const math::Vector3 travelled = result.X_WPalm.translation() - pose.X_WPalm.translation();
+  EXPECT_GT(travelled.dot(approach_W), 0.005);
+  // Between waypoints 5 mm apart the arm moves straight in joint space: the hand leaves the line
+  // by micrometres (measured 5.7 µm), well inside a tenth of the contact threshold.
+  EXPECT_LT((travelled - travelled.dot(approach_W) * approach_W).norm(), 1e-5);
+  EXPECT_TRUE(result.X_WPalm.linear().isApprox(X_WHeld.linear(), 1e-4));
+  testing::ExpectLegalState(scene, state);
 }
 
 TEST(GraspTrial, ReportsAHandThatStartsInCollision) {
