@@ -15,6 +15,8 @@ add_executable(graspsim-cli
   trial_json.cc
   trial_quality.cc
   quality_command.cc
+  reach_command.cc
+  reach_output.cc
   quality_json.cc
   projection_output.cc
   contacts_file.cc

@@ -13,6 +13,7 @@
 #include "graspsim/io_inventor/inventor_reader.h"
 #include "info_command.h"
 #include "quality_command.h"
+#include "reach_command.h"
 
 namespace {
 
@@ -45,6 +46,8 @@ int main(int argc, char** argv) {
   CLI::App* batch = graspsim::cli::AddBatchCommand(app, &batch_options);
   graspsim::cli::QualityCommandOptions quality_options;
   CLI::App* quality = graspsim::cli::AddQualityCommand(app, &quality_options);
+  graspsim::cli::ReachCommandOptions reach_options;
+  CLI::App* reach = graspsim::cli::AddReachCommand(app, &reach_options);
 
   try {
     app.parse(argc, argv);
@@ -61,6 +64,7 @@ int main(int argc, char** argv) {
     if (grasp->parsed()) graspsim::cli::RunGraspCommand(grasp_options, std::cout);
     if (batch->parsed()) graspsim::cli::RunBatchCommand(batch_options, std::cout);
     if (quality->parsed()) graspsim::cli::RunQualityCommand(quality_options, std::cout);
+    if (reach->parsed()) graspsim::cli::RunReachCommand(reach_options, std::cout);
     return 0;
   } catch (const graspsim::InputError& error) {
     return ReportError(error.what());
@@ -70,6 +74,7 @@ int main(int argc, char** argv) {
                               : export_command->parsed() ? export_options.file
                               : grasp->parsed()          ? grasp_options.file
                               : quality->parsed()        ? quality_options.file
+                              : reach->parsed()          ? reach_options.file
                                                          : batch_options.file;
     return ReportError(file.empty() ? error.what() : file + ": " + error.what());
   }

@@ -6,7 +6,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "graspsim/common/error.h"
 #include "graspsim/io/graspit_units.h"
+#include "graspsim/io/pose_text.h"
 #include "io/internal_graspit_text.h"
 
 namespace graspsim::io::internal {
@@ -125,3 +127,24 @@ math::RigidTransform ReadTransformElement(const XmlFile& file, const pugi::xml_n
 }
 
 }  // namespace graspsim::io::internal
+
+namespace graspsim::io {
+
+math::RigidTransform ParsePoseText(std::string_view text, const std::string& what) {
+  try {
+    const math::RigidTransform X = internal::ParseFullTransform(text);
+    if (!X.matrix().allFinite()) throw std::invalid_argument("a number is not finite");
+    return X;
+  } catch (const std::invalid_argument& error) {
+    throw InputError(InputLocation{"", 0, what}, "\"" + std::string(text) +
+                                                     "\" is not a pose \"(qw qx qy qz)[x y z]\" "
+                                                     "(mm): " +
+                                                     error.what());
+  }
+}
+
+std::string FormatPoseText(const math::RigidTransform& X) {
+  return internal::FormatFullTransform(X);
+}
+
+}  // namespace graspsim::io

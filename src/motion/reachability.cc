@@ -188,7 +188,7 @@ ReachResult CalcReach(const Scene& scene, const WorldState& state, int robot,
     result.reason = "every configuration that reaches the pose collides (" +
                     std::to_string(result.configurations_reaching) + " of " +
                     std::to_string(result.configurations_tried) +
-                    " tried reach it); the first: " + Describe(result.collisions);
+                    " tried reach it); the first of them: " + Describe(result.collisions);
   return result;
 }
 

@@ -221,8 +221,13 @@ PlatformIkResult SolvePlatformIk(const WorldModel& model, const WorldState& stat
   target.X_WTarget = X_WBase;
   target.X_EndTool = parent.X_EndChild;
   target.position_only = options.position_only;
+  const int levels = std::min<int>(std::max(options.levels, 1), carriers.size());
+  // When the carriers above may help, a failed try of the parent alone needs no search for its
+  // closest configuration (an analytic solver's fallback): the joint solve reports instead.
+  IkOptions alone_options = options.ik;
+  if (levels > 1) alone_options.restarts = 0;
   const IkResult alone = SolveIk(parent_model, state.robots[parent.robot],
-                                 poses.robots[parent.robot].X_WPalm, target, options.ik);
+                                 poses.robots[parent.robot].X_WPalm, target, alone_options);
   result.converged = alone.converged;
   result.carriers = {{parent.robot, alone.dof_values}};
   result.levels_used = 1;
@@ -231,7 +236,6 @@ PlatformIkResult SolvePlatformIk(const WorldModel& model, const WorldState& stat
   result.iterations = alone.iterations;
   result.solver = alone.solver;
   result.reason = alone.converged ? "" : "robot " + parent_model.name + ": " + alone.reason;
-  const int levels = std::min<int>(std::max(options.levels, 1), carriers.size());
   if (alone.converged || levels < 2) return result;
 
   PlatformIkResult together =

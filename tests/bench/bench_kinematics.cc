@@ -1,5 +1,6 @@
 // Forward kinematics: one robot's link poses, and a whole world with a robot mounted on a robot.
-// Inverse kinematics of the PUMA 560: the closed form, and damped least squares.
+// Inverse kinematics of the PUMA 560: the closed form, and damped least squares; of the Obelix
+// platform; reachability in its living room.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -9,9 +10,12 @@
 #include <vector>
 
 #include "graspsim/io/graspit_files.h"
+#include "graspsim/io/mesh_reader.h"
 #include "graspsim/io_inventor/inventor_reader.h"
+#include "graspsim/motion/reachability.h"
 #include "graspsim/multibody/ik_solver_registry.h"
 #include "graspsim/multibody/inverse_kinematics.h"
+#include "graspsim/multibody/platform_kinematics.h"
 #include "graspsim/multibody/robot.h"
 #include "graspsim/multibody/world.h"
 
@@ -151,6 +155,68 @@ void BM_Puma560Ik(benchmark::State& state) {
       static_cast<double>(failures) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_Puma560Ik)->Arg(0)->Arg(1)->Arg(2);
+
+// The Obelix platform (worlds/obelix_livingroom.xml): the Barrett's base put at poses that random
+// configurations reach. Arg 0: the PUMA alone (its closed form, through SolvePlatformIk);
+// 1: PUMA and XR4000 together (damped least squares over 9 DOFs, targets up to 2 m away).
+void BM_PlatformIk(benchmark::State& state) {
+  graspsim::io_inventor::RegisterInventorReaders(graspsim::io::MeshReaderRegistry::Global());
+  const multibody::World world = io::LoadWorldFile(std::filesystem::path(GRASPSIM_SOURCE_DIR) /
+                                                   "worlds/obelix_livingroom.xml");
+  const bool platform = state.range(0) == 1;
+  std::mt19937_64 random(3);
+  std::vector<math::RigidTransform> targets;
+  for (int i = 0; i < 256; ++i) {
+    multibody::World posed = world;
+    for (int r : {0, 1}) {
+      if (r == 0 && !platform) continue;
+      const auto& model = *world.model.robots[r].model;
+      auto& values = posed.state.robots[r].dof_values;
+      for (size_t d = 0; d < model.dofs.size(); ++d)
+        values[d] = r == 0 && d < 2
+                        ? values[d] + std::uniform_real_distribution<double>(-2, 2)(random)
+                        : std::uniform_real_distribution<double>(model.dofs[d].min_value,
+                                                                 model.dofs[d].max_value)(random);
+    }
+    targets.push_back(multibody::CalcWorldPoses(posed.model, posed.state).robots[2].X_WPalm);
+  }
+  multibody::PlatformIkOptions options;
+  options.levels = platform ? 2 : 1;
+  size_t i = 0;
+  int64_t failures = 0;
+  for (auto _ : state) {
+    const auto result = multibody::SolvePlatformIk(world.model, world.state, 2,
+                                                   targets[i++ % targets.size()], options);
+    failures += !result.converged;
+    benchmark::DoNotOptimize(result.position_error);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["failed_fraction"] =
+      static_cast<double>(failures) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_PlatformIk)->Arg(0)->Arg(1);
+
+// Reachability in the living room (motion/reachability.h): Arg 0, the hand over the dinner table
+// (reachable, the base drives 3 m); 1, the hand behind the wall (every configuration collides,
+// all 64 are tried).
+void BM_Reach(benchmark::State& state) {
+  graspsim::io_inventor::RegisterInventorReaders(graspsim::io::MeshReaderRegistry::Global());
+  const motion::Scene scene(io::LoadWorldFile(std::filesystem::path(GRASPSIM_SOURCE_DIR) /
+                                              "worlds/obelix_livingroom.xml"));
+  math::RigidTransform X_WHand = math::RigidTransform::Identity();
+  X_WHand.linear() =
+      Eigen::AngleAxisd(3.14159265358979323846, math::Vector3::UnitY()).toRotationMatrix();
+  X_WHand.translation() =
+      state.range(0) == 0 ? math::Vector3(1.3, 5.75, 0.95) : math::Vector3(2.5, -0.3, 1.0);
+  int tried = 0;
+  for (auto _ : state) {
+    const auto result = motion::CalcReach(scene, scene.initial_state(), 2, X_WHand);
+    tried = result.configurations_tried;
+    benchmark::DoNotOptimize(result.reachable);
+  }
+  state.counters["configurations"] = tried;
+}
+BENCHMARK(BM_Reach)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
