@@ -58,8 +58,8 @@ struct ArrowItem {
 /// A 3-D projection of a wrench space, drawn in its own inset view (as GraspIt!'s projection
 /// windows): coordinates in the wrench space's units, not in the world.
 struct HullItem {
-  std::string title;                   ///< e.g. "force space (torques 0)"
-  std::array<std::string, 3> axes;     ///< labels of x, y, z: "fx", "fy", "fz", "tx", ...
+  std::string title;                ///< e.g. "force space (torques 0)"
+  std::array<std::string, 3> axes;  ///< labels of x, y, z: "fx", "fy", "fz", "tx", ...
   std::vector<math::Vector3> vertices;
   std::vector<std::array<int, 3>> triangles;  ///< counter-clockwise seen from outside
   Colour colour{0.55f, 0.55f, 0.85f, 1.0f};
