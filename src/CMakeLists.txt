@@ -45,11 +45,13 @@ graspsim_add_layer(motion
   PUBLIC_DEPS graspsim::grasp
   PRIVATE_DEPS Threads::Threads)
 
+graspsim_add_layer(scene SOURCES scene/scene_builder.cc PUBLIC_DEPS graspsim::motion)
+
 # The headless core: public dependency Eigen only.
 add_library(graspsim_core INTERFACE)
 add_library(graspsim::core ALIAS graspsim_core)
 set_target_properties(graspsim_core PROPERTIES EXPORT_NAME core)
-target_link_libraries(graspsim_core INTERFACE graspsim::io graspsim::motion graspsim::grasp graspsim::collision graspsim::multibody graspsim::geometry
+target_link_libraries(graspsim_core INTERFACE graspsim::io graspsim::scene graspsim::motion graspsim::grasp graspsim::collision graspsim::multibody graspsim::geometry
   graspsim::math graspsim::common)
 install(TARGETS graspsim_core EXPORT GraspSimTargets)
 

@@ -37,6 +37,7 @@ graspsim_add_test_suite(collision_tests unit/collision graspsim::collision grasp
 graspsim_add_test_suite(grasp_tests unit/grasp graspsim::grasp graspsim::motion graspsim::io)
 graspsim_add_test_suite(motion_tests unit/motion graspsim::motion graspsim::io
   graspsim::io_inventor)
+graspsim_add_test_suite(scene_tests unit/scene graspsim::scene graspsim::io graspsim::io_inventor)
 graspsim_add_test_suite(io_tests unit/io graspsim::io graspsim::io_inventor)
 graspsim_add_test_suite(io_inventor_tests unit/io_inventor graspsim::io_inventor)
 graspsim_add_test_suite(tools_tests unit/tools graspsim_modelgen)
