@@ -56,5 +56,9 @@ install(TARGETS graspsim_core EXPORT GraspSimTargets)
 graspsim_add_layer(io_inventor SOURCES io_inventor/inventor_reader.cc
   PUBLIC_DEPS graspsim::io PRIVATE_DEPS Coin::Coin)
 
+if(GRASPSIM_BUILD_GUI)
+  add_subdirectory(render_coin)
+endif()
+
 add_subdirectory(apps)
 add_subdirectory(tools)

@@ -1,0 +1,44 @@
+#include <algorithm>
+
+#include <Inventor/SbViewportRegion.h>
+
+#include "graspsim/render_coin/coin_scene.h"
+#include "render_coin/internal_camera.h"
+#include "render_coin/internal_coin_shapes.h"
+#include "render_coin/internal_text_overlay.h"
+
+namespace graspsim::render_coin {
+
+SoSeparator* BuildCoinScene(const scene::SceneSnapshot& snapshot, float viewport_aspect) {
+  auto* root = new SoSeparator;
+  root->ref();
+
+  auto* content = new SoSeparator;
+  content->ref();  // kept alive while the camera is fitted, before it joins the root
+  for (const scene::MeshItem& item : snapshot.meshes) {
+    if (item.mesh && !item.mesh->empty()) {
+      content->addChild(MakeMeshNode(*item.mesh, item.X_WB, item.colour));
+    }
+  }
+  for (const scene::ConeItem& cone : snapshot.cones) content->addChild(MakeConeNode(cone));
+  for (const scene::ArrowItem& arrow : snapshot.arrows) content->addChild(MakeArrowNode(arrow));
+
+  SoPerspectiveCamera* camera =
+      snapshot.camera ? MakeCamera(*snapshot.camera) : new SoPerspectiveCamera;
+  if (!snapshot.camera) {
+    // Frames everything from Inventor's default view direction (down −z).
+    camera->viewAll(content, RegionOfAspect(viewport_aspect));
+  }
+  FitClippingPlanes(camera, content, viewport_aspect);
+
+  root->addChild(camera);
+  root->addChild(MakeHeadlight(camera));
+  root->addChild(content);
+  content->unref();
+  if (!snapshot.text.empty()) {
+    root->addChild(MakeTextOverlay(snapshot.text, ContrastingColour(snapshot.background)));
+  }
+  return root;
+}
+
+}  // namespace graspsim::render_coin
