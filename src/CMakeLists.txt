@@ -58,6 +58,7 @@ graspsim_add_layer(io_inventor SOURCES io_inventor/inventor_reader.cc
 
 if(GRASPSIM_BUILD_GUI)
   add_subdirectory(render_coin)
+  add_subdirectory(render_offscreen)
 endif()
 
 add_subdirectory(apps)

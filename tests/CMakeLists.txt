@@ -39,6 +39,11 @@ graspsim_add_test_suite(motion_tests unit/motion graspsim::motion graspsim::io
   graspsim::io_inventor)
 graspsim_add_test_suite(io_tests unit/io graspsim::io graspsim::io_inventor)
 graspsim_add_test_suite(io_inventor_tests unit/io_inventor graspsim::io_inventor)
+if(GRASPSIM_BUILD_GUI)
+  # Offscreen rendering; links OSMesa (and its glXGetProcAddress shim), so no GLX here.
+  graspsim_add_test_suite(render_tests unit/render graspsim::render_offscreen
+    graspsim::render_coin)
+endif()
 graspsim_add_test_suite(tools_tests unit/tools graspsim_modelgen)
 graspsim_add_test_suite(property_tests property graspsim::core)
 graspsim_add_test_suite(regression_tests regression graspsim::core graspsim::io_inventor)
