@@ -8,7 +8,7 @@ std::vector<PixelRect> InsetViewports(int width, int height, int count) {
   std::vector<PixelRect> insets;
   if (count <= 0 || width <= 0 || height <= 0) return insets;
   const int margin = std::max(4, std::min(width, height) / 60);
-  const int side = std::min(width / 3, (height - margin * (count + 1)) / count);
+  const int side = std::min(width / 4, (height - margin * (count + 1)) / count);
   // Below this an inset shows nothing legible; leave the main view alone instead.
   constexpr int kSmallestInset = 24;
   if (side < kSmallestInset) return insets;

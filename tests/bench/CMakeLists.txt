@@ -19,3 +19,7 @@ graspsim_add_benchmark(bench_contacts graspsim::core)
 find_package(Qhull 8 REQUIRED)
 graspsim_add_benchmark(bench_grasp_quality graspsim::grasp Qhull::qhullcpp)
 target_include_directories(bench_grasp_quality PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+if(GRASPSIM_BUILD_GUI)
+  graspsim_add_benchmark(bench_render graspsim::core graspsim::io_inventor
+    graspsim::render_offscreen)
+endif()

@@ -45,7 +45,7 @@ struct PixelRect {
 };
 
 /// Where the hull insets of a width × height image go: `count` squares stacked from the top of
-/// the right edge with a margin, as large as fits in a third of the width. Empty when none fits.
+/// the right edge with a margin, as large as fits in a quarter of the width. Empty when none fits.
 std::vector<PixelRect> InsetViewports(int width, int height, int count);
 
 }  // namespace graspsim::render_offscreen
