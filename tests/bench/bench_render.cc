@@ -1,11 +1,12 @@
 // Offscreen frames of the default world (docs/performance.md: under 100 ms at 800×600 on the
 // 2-core reference machine, after the first frame has made the context and compiled shaders).
-// GRASPSIM_BENCH_RENDER_PNG=<path> keeps the last frame to look at.
+// GRASPSIM_BENCH_RENDER_PNG=<path> (and ..._ANALYSIS_PNG) keep the last frame to look at.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
 #include <filesystem>
 
+#include "graspsim/geometry/primitive_meshes.h"
 #include "graspsim/io/graspit_files.h"
 #include "graspsim/io_inventor/inventor_reader.h"
 #include "graspsim/motion/scene.h"
@@ -82,6 +83,43 @@ void BM_RenderBarrettMug(benchmark::State& state) {
   KeepFrame(image);
 }
 BENCHMARK(BM_RenderBarrettMug)->Unit(benchmark::kMillisecond);
+
+// The same with what a grasp analysis adds: friction cones, a force and a torque arrow, and two
+// hull insets (each a second, 200-pixel render).
+void BM_RenderBarrettMugWithAnalysis(benchmark::State& state) {
+  scene::SceneSnapshot snapshot = BarrettMugSnapshot();
+  for (int i = 0; i < 6; ++i) {
+    scene::ConeItem cone;
+    cone.apex_W = math::Vector3(0.02 * i - 0.05, 0.0, 0.05);
+    cone.half_angle = 0.45;
+    snapshot.cones.push_back(cone);
+  }
+  scene::ArrowItem force, torque;
+  force.colour = torque.colour = scene::Colour{0.6f, 0.1f, 0.8f, 1};
+  torque.torque = true;
+  torque.direction_W = math::Vector3::UnitX();
+  snapshot.arrows = {force, torque};
+  scene::HullItem hull;
+  hull.axes = {"fx", "fy", "fz"};
+  const geometry::TriangleMesh sphere = geometry::MakeSphereMesh(1.0, 16, 8);
+  hull.vertices = sphere.vertices;
+  hull.triangles = sphere.triangles;
+  hull.title = "forces";
+  snapshot.hulls.push_back(hull);
+  hull.title = "torques";
+  hull.axes = {"tx", "ty", "tz"};
+  snapshot.hulls.push_back(hull);
+  render_offscreen::OffscreenRenderer renderer(800, 600);
+  render_offscreen::Image image = renderer.Render(snapshot);
+  for (auto _ : state) {
+    image = renderer.Render(snapshot);
+    benchmark::DoNotOptimize(image.rgb.data());
+  }
+  if (const char* path = std::getenv("GRASPSIM_BENCH_RENDER_ANALYSIS_PNG")) {
+    render_offscreen::WritePng(image, path);
+  }
+}
+BENCHMARK(BM_RenderBarrettMugWithAnalysis)->Unit(benchmark::kMillisecond);
 
 // A one-off picture: a new renderer, context and all, every frame.
 void BM_RenderToImageBarrettMug(benchmark::State& state) {
