@@ -20,8 +20,15 @@ SoSeparator* BuildCoinScene(const scene::SceneSnapshot& snapshot, float viewport
       content->addChild(MakeMeshNode(*item.mesh, item.X_WB, item.colour));
     }
   }
-  for (const scene::ConeItem& cone : snapshot.cones) content->addChild(MakeConeNode(cone));
-  for (const scene::ArrowItem& arrow : snapshot.arrows) content->addChild(MakeArrowNode(arrow));
+  // Items without a direction have no orientation to draw (and would put NaNs in the graph).
+  for (const scene::ConeItem& cone : snapshot.cones) {
+    if (cone.height > 0 && cone.axis_W.norm() > 1e-12) content->addChild(MakeConeNode(cone));
+  }
+  for (const scene::ArrowItem& arrow : snapshot.arrows) {
+    if (arrow.length > 0 && arrow.direction_W.norm() > 1e-12) {
+      content->addChild(MakeArrowNode(arrow));
+    }
+  }
 
   SoPerspectiveCamera* camera =
       snapshot.camera ? MakeCamera(*snapshot.camera) : new SoPerspectiveCamera;

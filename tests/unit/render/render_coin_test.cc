@@ -53,6 +53,20 @@ TEST_F(RenderCoinTest, SnapshotItemsBecomeTheirShapes) {
   root->unref();
 }
 
+TEST_F(RenderCoinTest, ConesAndArrowsWithoutADirectionAreLeftOut) {
+  scene::SceneSnapshot snapshot;
+  scene::ConeItem flat;
+  flat.axis_W = math::Vector3::Zero();
+  scene::ArrowItem empty;
+  empty.length = 0;
+  snapshot.cones = {flat};
+  snapshot.arrows = {empty};
+  SoSeparator* root = BuildCoinScene(snapshot);
+  EXPECT_EQ(CountOf(root, SoCone::getClassTypeId()), 0);
+  EXPECT_EQ(CountOf(root, SoCylinder::getClassTypeId()), 0);
+  root->unref();
+}
+
 TEST_F(RenderCoinTest, CameraComesFromTheSnapshotWithClippingPlanesAroundTheScene) {
   scene::SceneSnapshot snapshot;
   snapshot.meshes.push_back({"box",
