@@ -30,6 +30,12 @@ add_executable(graspsim-cli
   json_values.cc)
 target_link_libraries(graspsim-cli PRIVATE graspsim::core graspsim::io_inventor CLI11::CLI11
   nlohmann_json::nlohmann_json)
+# `render` and `figures` draw through OSMesa; a build without the renderers leaves them out.
+if(TARGET graspsim::render_offscreen)
+  target_sources(graspsim-cli PRIVATE render_job.cc render_command.cc)
+  target_link_libraries(graspsim-cli PRIVATE graspsim::render_offscreen)
+  target_compile_definitions(graspsim-cli PRIVATE GRASPSIM_HAS_RENDERER=1)
+endif()
 target_compile_definitions(graspsim-cli PRIVATE GRASPSIM_VERSION="${PROJECT_VERSION}")
 graspsim_strict_warnings(graspsim-cli)
 install(TARGETS graspsim-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

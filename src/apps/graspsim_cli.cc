@@ -14,6 +14,9 @@
 #include "info_command.h"
 #include "quality_command.h"
 #include "reach_command.h"
+#ifdef GRASPSIM_HAS_RENDERER
+#include "render_command.h"
+#endif
 
 namespace {
 
@@ -48,6 +51,10 @@ int main(int argc, char** argv) {
   CLI::App* quality = graspsim::cli::AddQualityCommand(app, &quality_options);
   graspsim::cli::ReachCommandOptions reach_options;
   CLI::App* reach = graspsim::cli::AddReachCommand(app, &reach_options);
+#ifdef GRASPSIM_HAS_RENDERER
+  graspsim::cli::RenderCommandOptions render_options;
+  CLI::App* render = graspsim::cli::AddRenderCommand(app, &render_options);
+#endif
 
   try {
     app.parse(argc, argv);
@@ -65,17 +72,23 @@ int main(int argc, char** argv) {
     if (batch->parsed()) graspsim::cli::RunBatchCommand(batch_options, std::cout);
     if (quality->parsed()) graspsim::cli::RunQualityCommand(quality_options, std::cout);
     if (reach->parsed()) graspsim::cli::RunReachCommand(reach_options, std::cout);
+#ifdef GRASPSIM_HAS_RENDERER
+    if (render->parsed()) graspsim::cli::RunRenderCommand(render_options, std::cout);
+#endif
     return 0;
   } catch (const graspsim::InputError& error) {
     return ReportError(error.what());
   } catch (const std::exception& error) {
     // Not expected from the loaders, and such messages rarely name the file: add it.
-    const std::string& file = info->parsed()             ? info_options.file
-                              : export_command->parsed() ? export_options.file
-                              : grasp->parsed()          ? grasp_options.file
-                              : quality->parsed()        ? quality_options.file
-                              : reach->parsed()          ? reach_options.file
-                                                         : batch_options.file;
+    std::string file = info->parsed()             ? info_options.file
+                       : export_command->parsed() ? export_options.file
+                       : grasp->parsed()          ? grasp_options.file
+                       : quality->parsed()        ? quality_options.file
+                       : reach->parsed()          ? reach_options.file
+                                                  : batch_options.file;
+#ifdef GRASPSIM_HAS_RENDERER
+    if (render->parsed()) file = render_options.job.file;
+#endif
     return ReportError(file.empty() ? error.what() : file + ": " + error.what());
   }
 }

@@ -35,6 +35,40 @@ void MoveToTopLeft(void* node, SoAction* action) {
 
 }  // namespace
 
+std::string ToLatin1(const std::string& utf8) {
+  // Coin's default bitmap font draws Latin-1 bytes, so UTF-8 is decoded: Latin-1 code points
+  // pass, the Greek letters the overlays use are spelled out, anything else becomes '?'.
+  std::string out;
+  for (size_t i = 0; i < utf8.size();) {
+    const unsigned char lead = static_cast<unsigned char>(utf8[i]);
+    const int length = lead < 0x80           ? 1
+                       : (lead >> 5) == 0x6  ? 2
+                       : (lead >> 4) == 0xE  ? 3
+                       : (lead >> 3) == 0x1E ? 4
+                                             : 1;
+    unsigned code = length == 1 ? lead : lead & (0x7F >> length);
+    bool valid = length == 1 ? lead < 0x80 : i + length <= utf8.size();
+    for (int k = 1; valid && k < length; ++k) {
+      const unsigned char next = static_cast<unsigned char>(utf8[i + k]);
+      valid = (next >> 6) == 0x2;
+      code = (code << 6) | (next & 0x3F);
+    }
+    i += valid ? length : 1;
+    if (!valid) {
+      out += '?';
+    } else if (code < 0x100) {
+      out += static_cast<char>(code);
+    } else if (code == 0x3B5) {
+      out += "epsilon";
+    } else if (code == 0x3BC) {
+      out += static_cast<char>(0xB5);  // µ
+    } else {
+      out += '?';
+    }
+  }
+  return out;
+}
+
 SoSeparator* MakeTextOverlay(const std::vector<std::string>& lines, const scene::Colour& colour) {
   auto* overlay = new SoSeparator;
   // An annotation draws after the scene with no depth test, so 3-D geometry never hides it.
@@ -67,7 +101,7 @@ SoSeparator* MakeTextOverlay(const std::vector<std::string>& lines, const scene:
   auto* text = new SoText2;
   text->string.setNum(static_cast<int>(lines.size()));
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    text->string.set1Value(static_cast<int>(i), SbString(lines[i].c_str()));
+    text->string.set1Value(static_cast<int>(i), SbString(ToLatin1(lines[i]).c_str()));
   }
   annotation->addChild(text);
   return overlay;

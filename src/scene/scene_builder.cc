@@ -61,8 +61,13 @@ std::string SliceTitle(const grasp::WrenchSlice& slice, int significant_digits) 
     if (!fixed.empty()) fixed += ", ";
     fixed += std::string(WrenchAxisName(i)) + " = " + FormatNumber(*slice[i], significant_digits);
   }
-  if (torques_fixed && !forces_fixed) return "force space (" + fixed + ")";
-  if (forces_fixed && !torques_fixed) return "torque space (" + fixed + ")";
+  bool at_zero = true;
+  for (const auto& value : slice) at_zero = at_zero && (!value || *value == 0);
+  // The two presets get short titles: the inset they head is narrow.
+  if (torques_fixed && !forces_fixed)
+    return at_zero ? "force space (torques 0)" : "force space (" + fixed + ")";
+  if (forces_fixed && !torques_fixed)
+    return at_zero ? "torque space (forces 0)" : "torque space (" + fixed + ")";
   return "wrench slice (" + fixed + ")";
 }
 

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "graspsim/render_coin/coin_scene.h"
+#include "render_coin/internal_text_overlay.h"
 #include "render_test_support.h"
 
 namespace graspsim::render_coin {
@@ -29,6 +30,16 @@ class RenderCoinTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { SoDB::init(); }
 };
+
+// Coin's bitmap font draws Latin-1: the overlay's UTF-8 must arrive as such, or "ε" shows as
+// "Îµ"-like garbage.
+TEST(TextOverlayText, Utf8BecomesLatin1WithGreekSpelledOut) {
+  EXPECT_EQ(ToLatin1("v = 0.25"), "v = 0.25");
+  EXPECT_EQ(ToLatin1("\u03b5 = 0.4082"), "epsilon = 0.4082");
+  EXPECT_EQ(ToLatin1("\u00b5 0.2, 45\u00b0"), "\xb5 0.2, 45\xb0");
+  EXPECT_EQ(ToLatin1("\u2192 \U0001F600"), "? ?");
+  EXPECT_EQ(ToLatin1(std::string("a\xff\xc3")), "a??");
+}
 
 TEST_F(RenderCoinTest, SnapshotItemsBecomeTheirShapes) {
   scene::SceneSnapshot snapshot;

@@ -327,9 +327,9 @@ TEST(AddGraspDrawing, WorstCaseArrowsTextAndHullsOfAKnownWrenchSpace) {
   // Hulls: one per projection, in order; the octahedron's 8 faces out from its centre.
   ASSERT_EQ(snapshot.hulls.size(), 3u);
   const HullItem& forces = snapshot.hulls[0];
-  EXPECT_EQ(forces.title, "force space (tx = 0, ty = 0, tz = 0)");
+  EXPECT_EQ(forces.title, "force space (torques 0)");
   EXPECT_EQ(forces.axes, (std::array<std::string, 3>{"fx", "fy", "fz"}));
-  EXPECT_EQ(snapshot.hulls[1].title, "torque space (fx = 0, fy = 0, fz = 0)");
+  EXPECT_EQ(snapshot.hulls[1].title, "torque space (forces 0)");
   EXPECT_EQ(snapshot.hulls[1].axes, (std::array<std::string, 3>{"tx", "ty", "tz"}));
   for (const HullItem* hull : {&snapshot.hulls[0], &snapshot.hulls[1]}) {
     SCOPED_TRACE(hull->title);

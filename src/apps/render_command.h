@@ -1,0 +1,31 @@
+// The `render` subcommand: a world (optionally after a grasp, with its friction cones, worst-case
+// wrench and wrench-space projections) to a PNG, without a display.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "render_job.h"
+
+namespace graspsim::cli {
+
+struct RenderCommandOptions {
+  RenderJob job;
+  std::string output;
+  std::string size = "800x600";
+  std::string camera;  ///< "(qx qy qz qw)[x y z]", mm; empty: the world's camera
+};
+
+/// Declares `render WORLD -o OUT.png [--size WxH] [--camera "(qx qy qz qw)[x y z]" | --view-all]
+/// [--grasp [--hand NAME] [--material NAME] [--approach MM] [--projection force|torque]...]
+/// [--models-root DIR]` on `app`.
+CLI::App* AddRenderCommand(CLI::App& app, RenderCommandOptions* options);
+
+/// Renders and writes the PNG (atomically), then one line saying what was drawn. Throws
+/// InputError for bad input or an unwritable output, before the file is touched.
+void RunRenderCommand(const RenderCommandOptions& options, std::ostream& out);
+
+}  // namespace graspsim::cli
