@@ -56,6 +56,11 @@ if(TARGET integration_tests)
     PRIVATE GRASPSIM_CLI_PATH="$<TARGET_FILE:graspsim-cli>")
   target_link_libraries(integration_tests PRIVATE nlohmann_json::nlohmann_json)
   add_dependencies(integration_tests graspsim-cli)
+  # The render tests read the CLI's PNGs back (render_offscreen brings OSMesa: no GLX here).
+  if(TARGET graspsim::render_offscreen)
+    target_link_libraries(integration_tests PRIVATE graspsim::render_offscreen)
+    target_compile_definitions(integration_tests PRIVATE GRASPSIM_TEST_RENDERER=1)
+  endif()
 endif()
 
 add_subdirectory(hygiene)
