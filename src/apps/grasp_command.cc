@@ -47,24 +47,15 @@ void RunGraspCommand(const GraspCommandOptions& options, std::ostream& out) {
   if (options.contact_threshold_mm)
     CheckContactThreshold(*options.contact_threshold_mm, "--contact-threshold");
 
-  GraspWorldOptions world_options;
-  world_options.file = options.file;
-  world_options.models_root = options.models_root;
-  world_options.hand_name = options.hand;
+  GraspWorldOptions world_options =
+      HandMaterialWorldOptions(options.file, options.models_root, options.hand, options.material);
   world_options.contact_threshold_mm = options.contact_threshold_mm;
-  world_options.palm_material = options.material;
-  world_options.link_material = options.material;
-  world_options.palm_material_option = world_options.link_material_option = "--material";
   const GraspSetup setup = LoadGraspSetup(world_options);
   trial_options.evaluate_quality =
       MakeTrialQualityHook(setup.object, options.volume, options.soft_fingers);
 
-  // The hand starts where the world file puts it, with the file's DOF values.
-  const auto& initial = setup.scene.initial_state();
-  motion::HandPose start;
-  start.X_WPalm = initial.X_WRobot[setup.hand];
-  start.dofs = initial.robots[setup.hand].dof_values;
-  auto state = motion::MakeSceneState(setup.scene, initial);
+  const motion::HandPose start = WorldHandPose(setup);
+  auto state = motion::MakeSceneState(setup.scene, setup.scene.initial_state());
   const motion::GraspTrialResult result =
       motion::RunGraspTrial(setup.scene, setup.hand, setup.object, start, trial_options, &state);
 

@@ -115,4 +115,24 @@ GraspSetup LoadGraspSetup(const GraspWorldOptions& options) {
   return GraspSetup{motion::Scene(std::move(world)), hand, object};
 }
 
+GraspWorldOptions HandMaterialWorldOptions(const std::string& file, const std::string& models_root,
+                                           const std::string& hand, const std::string& material) {
+  GraspWorldOptions options;
+  options.file = file;
+  options.models_root = models_root;
+  options.hand_name = hand;
+  options.palm_material = material;
+  options.link_material = material;
+  options.palm_material_option = options.link_material_option = "--material";
+  return options;
+}
+
+motion::HandPose WorldHandPose(const GraspSetup& setup) {
+  const auto& initial = setup.scene.initial_state();
+  motion::HandPose pose;
+  pose.X_WPalm = initial.X_WRobot[setup.hand];
+  pose.dofs = initial.robots[setup.hand].dof_values;
+  return pose;
+}
+
 }  // namespace graspsim::cli

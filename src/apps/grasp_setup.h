@@ -35,6 +35,14 @@ double ApproachDistanceMetres(double mm, const char* option);
 /// Throws InputError unless the threshold is finite and > 0 (mm).
 void CheckContactThreshold(double mm, const char* option);
 
+/// Options for the world `file` with `material` (empty: the robot file's) on every body of the
+/// hand, as `grasp` and `render` take it (`--material`).
+GraspWorldOptions HandMaterialWorldOptions(const std::string& file, const std::string& models_root,
+                                           const std::string& hand, const std::string& material);
+
+/// The hand where the world file puts it, with the file's DOF values.
+motion::HandPose WorldHandPose(const GraspSetup& setup);
+
 /// Loads the world and applies the options. Throws InputError naming the file or the option when
 /// the world has no hand or no graspable body, --hand names no hand, or a material is unknown.
 GraspSetup LoadGraspSetup(const GraspWorldOptions& options);

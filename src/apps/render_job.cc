@@ -73,21 +73,13 @@ RenderOutcome RunRenderJob(const RenderJob& job) {
     const motion::SceneState state = motion::MakeSceneState(scene, scene.initial_state());
     outcome.snapshot = scene::BuildSceneSnapshot(scene, state);
   } else {
-    GraspWorldOptions world_options;
-    world_options.file = job.file;
-    world_options.models_root = job.models_root;
-    world_options.hand_name = job.hand;
-    world_options.palm_material = job.material;
-    world_options.link_material = job.material;
-    world_options.palm_material_option = world_options.link_material_option = "--material";
-    const GraspSetup setup = LoadGraspSetup(world_options);
+    const GraspSetup setup =
+        LoadGraspSetup(HandMaterialWorldOptions(job.file, job.models_root, job.hand, job.material));
     motion::GraspTrialOptions trial_options;
     trial_options.approach_distance = ApproachDistanceMetres(job.approach_mm, "--approach");
     const auto& initial = setup.scene.initial_state();
-    motion::HandPose start;
-    start.X_WPalm = initial.X_WRobot[setup.hand];
-    start.dofs = initial.robots[setup.hand].dof_values;
     motion::SceneState state = motion::MakeSceneState(setup.scene, initial);
+    const motion::HandPose start = WorldHandPose(setup);
     const motion::GraspTrialResult trial =
         motion::RunGraspTrial(setup.scene, setup.hand, setup.object, start, trial_options, &state);
     outcome.grasp_error = trial.error;

@@ -9,6 +9,7 @@
 
 #include "render_coin/internal_camera.h"
 #include "render_coin/internal_coin_shapes.h"
+#include "render_coin/internal_text_overlay.h"
 
 namespace graspsim::render_coin {
 
@@ -62,6 +63,17 @@ SoNode* MakeHeadlight(SoCamera* camera) {
   light->direction.setValue(0.0f, 0.0f, -1.0f);
   headlight->addChild(light);
   return headlight;
+}
+
+void AddView(SoSeparator* root, SoPerspectiveCamera* camera, SoSeparator* content,
+             float viewport_aspect, const std::vector<std::string>& text,
+             const scene::Colour& text_colour) {
+  FitClippingPlanes(camera, content, viewport_aspect);
+  root->addChild(camera);
+  root->addChild(MakeHeadlight(camera));
+  root->addChild(content);
+  content->unref();
+  if (!text.empty()) root->addChild(MakeTextOverlay(text, text_colour));
 }
 
 }  // namespace graspsim::render_coin

@@ -36,15 +36,8 @@ SoSeparator* BuildCoinScene(const scene::SceneSnapshot& snapshot, float viewport
     // Frames everything from Inventor's default view direction (down −z).
     camera->viewAll(content, RegionOfAspect(viewport_aspect));
   }
-  FitClippingPlanes(camera, content, viewport_aspect);
-
-  root->addChild(camera);
-  root->addChild(MakeHeadlight(camera));
-  root->addChild(content);
-  content->unref();
-  if (!snapshot.text.empty()) {
-    root->addChild(MakeTextOverlay(snapshot.text, ContrastingColour(snapshot.background)));
-  }
+  AddView(root, camera, content, viewport_aspect, snapshot.text,
+          ContrastingColour(snapshot.background));
   return root;
 }
 

@@ -85,15 +85,9 @@ SoSeparator* BuildHullScene(const scene::HullItem& hull, float viewport_aspect) 
   camera->position.setValue(SbVec3f(1.0f, 0.8f, 0.7f) * (4.0f * extent));
   camera->pointAt(SbVec3f(0.0f, 0.0f, 0.0f), SbVec3f(0.0f, 0.0f, 1.0f));
   camera->viewAll(content, RegionOfAspect(viewport_aspect));
-  FitClippingPlanes(camera, content, viewport_aspect);
-
-  root->addChild(camera);
-  root->addChild(MakeHeadlight(camera));
-  root->addChild(content);
-  content->unref();
-  if (!hull.title.empty()) {
-    root->addChild(MakeTextOverlay({hull.title}, scene::Colour{1.0f, 1.0f, 1.0f, 1.0f}));
-  }
+  std::vector<std::string> title;
+  if (!hull.title.empty()) title.push_back(hull.title);
+  AddView(root, camera, content, viewport_aspect, title, scene::Colour{1.0f, 1.0f, 1.0f, 1.0f});
   return root;
 }
 

@@ -5,6 +5,9 @@
 #include <Inventor/nodes/SoPerspectiveCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
 
+#include <string>
+#include <vector>
+
 #include "graspsim/scene/scene_snapshot.h"
 
 namespace graspsim::render_coin {
@@ -23,5 +26,12 @@ void FitClippingPlanes(SoCamera* camera, SoNode* content, float viewport_aspect)
 /// A directional light along the camera's view direction, its rotation connected to the camera's
 /// orientation so it stays a headlight when a viewer moves the camera. Add after the camera.
 SoNode* MakeHeadlight(SoCamera* camera);
+
+/// Adds to `root` what every view holds, in drawing order: `camera` (its clipping planes fitted
+/// to `content`), its headlight, `content` (whose reference passes to root), and `text` as an
+/// overlay in `text_colour` when there is any.
+void AddView(SoSeparator* root, SoPerspectiveCamera* camera, SoSeparator* content,
+             float viewport_aspect, const std::vector<std::string>& text,
+             const scene::Colour& text_colour);
 
 }  // namespace graspsim::render_coin
