@@ -32,9 +32,18 @@ target_link_libraries(graspsim-cli PRIVATE graspsim::core graspsim::io_inventor 
   nlohmann_json::nlohmann_json)
 # `render` and `figures` draw through OSMesa; a build without the renderers leaves them out.
 if(TARGET graspsim::render_offscreen)
-  target_sources(graspsim-cli PRIVATE render_job.cc render_command.cc)
+  target_sources(graspsim-cli PRIVATE render_job.cc render_command.cc paper_figures.cc
+    figures_command.cc)
   target_link_libraries(graspsim-cli PRIVATE graspsim::render_offscreen)
   target_compile_definitions(graspsim-cli PRIVATE GRASPSIM_HAS_RENDERER=1)
+  # `cmake --build build --target figures`: the paper's figures into docs/figures/, the same as
+  # `build/src/apps/graspsim-cli figures -o docs/figures` from the repo root. Not built by
+  # default: it rewrites committed files.
+  add_custom_target(figures
+    COMMAND graspsim-cli figures -o docs/figures --worlds worlds
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    COMMENT "Regenerating the paper's figures in docs/figures/"
+    VERBATIM)
 endif()
 target_compile_definitions(graspsim-cli PRIVATE GRASPSIM_VERSION="${PROJECT_VERSION}")
 graspsim_strict_warnings(graspsim-cli)

@@ -15,6 +15,7 @@
 #include "quality_command.h"
 #include "reach_command.h"
 #ifdef GRASPSIM_HAS_RENDERER
+#include "figures_command.h"
 #include "render_command.h"
 #endif
 
@@ -54,6 +55,8 @@ int main(int argc, char** argv) {
 #ifdef GRASPSIM_HAS_RENDERER
   graspsim::cli::RenderCommandOptions render_options;
   CLI::App* render = graspsim::cli::AddRenderCommand(app, &render_options);
+  graspsim::cli::FiguresCommandOptions figures_options;
+  CLI::App* figures = graspsim::cli::AddFiguresCommand(app, &figures_options);
 #endif
 
   try {
@@ -74,6 +77,7 @@ int main(int argc, char** argv) {
     if (reach->parsed()) graspsim::cli::RunReachCommand(reach_options, std::cout);
 #ifdef GRASPSIM_HAS_RENDERER
     if (render->parsed()) graspsim::cli::RunRenderCommand(render_options, std::cout);
+    if (figures->parsed()) graspsim::cli::RunFiguresCommand(figures_options, std::cout);
 #endif
     return 0;
   } catch (const graspsim::InputError& error) {

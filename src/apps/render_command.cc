@@ -7,9 +7,8 @@
 #include "text_units.h"
 
 namespace graspsim::cli {
-namespace {
 
-void ParseSize(const std::string& text, RenderJob* job) {
+void ParseRenderSize(const std::string& text, RenderJob* job) {
   int width = 0, height = 0;
   char x = 0, rest = 0;
   if (std::sscanf(text.c_str(), "%d%c%d%c", &width, &x, &height, &rest) != 3 ||
@@ -19,8 +18,6 @@ void ParseSize(const std::string& text, RenderJob* job) {
   job->width = width;
   job->height = height;
 }
-
-}  // namespace
 
 CLI::App* AddRenderCommand(CLI::App& app, RenderCommandOptions* options) {
   CLI::App* command = app.add_subcommand(
@@ -55,7 +52,7 @@ CLI::App* AddRenderCommand(CLI::App& app, RenderCommandOptions* options) {
 
 void RunRenderCommand(const RenderCommandOptions& options, std::ostream& out) {
   RenderJob job = options.job;
-  ParseSize(options.size, &job);
+  ParseRenderSize(options.size, &job);
   if (!options.camera.empty()) job.X_WCamera = ParseCameraText(options.camera, "--camera");
   const RenderOutcome outcome = RunRenderJob(job);
   render_offscreen::WritePng(outcome.image, options.output);

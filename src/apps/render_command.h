@@ -24,6 +24,10 @@ struct RenderCommandOptions {
 /// [--models-root DIR]` on `app`.
 CLI::App* AddRenderCommand(CLI::App& app, RenderCommandOptions* options);
 
+/// Reads --size "WIDTHxHEIGHT" into job->width and job->height (checked later by RunRenderJob).
+/// Throws InputError naming --size when it is not two numbers with an x between.
+void ParseRenderSize(const std::string& text, RenderJob* job);
+
 /// Renders and writes the PNG (atomically), then one line saying what was drawn. Throws
 /// InputError for bad input or an unwritable output, before the file is touched.
 void RunRenderCommand(const RenderCommandOptions& options, std::ostream& out);
