@@ -62,8 +62,8 @@ std::vector<PaperFigure> PaperFigures() {
       Figure("fig09_barrett_mug_top.png", "Fig. 9",
              "The Barrett hand (plastic fingers) grasping the mug, seen from above, with the "
              "force and torque projections of the grasp wrench space. Plastic on glass "
-             "(µ = 0.2) is not force closure: the projections miss the origin and there is no "
-             "worst-case wrench to draw.",
+             "(µ = 0.2) is not force closure: the projections lie to one side of the origin "
+             "instead of around it, and there is no worst-case wrench to draw.",
              Grasp("barrett_mug.xml", kMugTop, both)),
       Figure("fig10_barrett_mug_side.png", "Fig. 10",
              "The same grasp from the side, with the same projections.",
