@@ -76,6 +76,16 @@ Json ManifestEntry(const PaperFigure& figure, const RenderJob& job, const Render
   return entry;
 }
 
+// Made only once a figure has rendered, so that bad input leaves no empty folder behind.
+void MakeFolder(const fs::path& folder, const std::string& option_value) {
+  std::error_code error;
+  fs::create_directories(folder, error);
+  if (!fs::is_directory(folder))
+    throw InputError(
+        InputLocation{option_value, 0, "-o"},
+        "cannot make the output folder" + (error ? ": " + error.message() : std::string()));
+}
+
 }  // namespace
 
 CLI::App* AddFiguresCommand(CLI::App& app, FiguresCommandOptions* options) {
@@ -97,12 +107,6 @@ void RunFiguresCommand(const FiguresCommandOptions& options, std::ostream& out) 
   RenderJob sized;
   ParseRenderSize(options.size, &sized);
   const fs::path folder(options.output);
-  std::error_code error;
-  fs::create_directories(folder, error);
-  if (!fs::is_directory(folder))
-    throw InputError(
-        InputLocation{options.output, 0, "-o"},
-        "cannot make the output folder" + (error ? ": " + error.message() : std::string()));
 
   Json manifest{{"figures", Json::array()}};
   for (const PaperFigure& figure : PaperFigures()) {
@@ -117,6 +121,7 @@ void RunFiguresCommand(const FiguresCommandOptions& options, std::ostream& out) 
       throw InputError(
           InputLocation{job.file, 0, "camera"},
           figure.file + " needs a camera: the world has none and the figure sets none");
+    if (manifest["figures"].empty()) MakeFolder(folder, options.output);
     render_offscreen::WritePng(outcome.image, folder / figure.file);
     manifest["figures"].push_back(ManifestEntry(figure, job, outcome));
     std::string line = (folder / figure.file).string() + ": " + figure.paper_figure + ", " +

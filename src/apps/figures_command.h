@@ -20,7 +20,7 @@ struct FiguresCommandOptions {
 /// Declares `figures [-o DIR] [--size WxH] [--worlds DIR] [--models-root DIR]` on `app`.
 CLI::App* AddFiguresCommand(CLI::App& app, FiguresCommandOptions* options);
 
-/// Renders every figure into options.output (which must exist), each PNG written atomically,
+/// Renders every figure into options.output (made if missing), each PNG written atomically,
 /// then figures.json; one line per figure on `out`. Throws InputError for bad input.
 void RunFiguresCommand(const FiguresCommandOptions& options, std::ostream& out);
 

@@ -215,10 +215,12 @@ TEST(FiguresCommand, EveryFigureShowsWhatItsManifestSays) {
 }
 
 TEST(FiguresCommand, BadInputIsReportedBeforeAnyFigure) {
-  const fs::path folder = testing::MakeScratchDir();
+  const fs::path folder = testing::MakeScratchDir() / "figures";
   testing::ExpectInputError({"figures", "-o", folder.string(), "--size", "800"}, {"--size"});
   testing::ExpectInputError({"figures", "-o", folder.string(), "--size", "0x600"}, {"--size"});
-  EXPECT_TRUE(fs::is_empty(folder));
+  testing::ExpectInputError({"figures", "-o", folder.string(), "--worlds", folder.string()},
+                            {"robot_library.xml"});
+  EXPECT_FALSE(fs::exists(folder)) << "bad input made the output folder";
 }
 
 }  // namespace
