@@ -199,9 +199,7 @@ class WorldReader {
   }
 
   void PlaceMountedRobots() {
-    const auto poses = multibody::CalcWorldPoses(world_.model, world_.state);
-    for (size_t r = 0; r < poses.robots.size(); ++r)
-      world_.state.X_WRobot[r] = poses.robots[r].X_WPalm;
+    multibody::StorePalmPoses(multibody::CalcWorldPoses(world_.model, world_.state), &world_.state);
   }
 
   const XmlFile& file_;

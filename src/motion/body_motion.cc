@@ -123,11 +123,9 @@ MotionResult MoveMountedRobotTo(const Scene& scene, SceneState* state, int robot
                       std::max(path.v_W.norm() / kWaypointStep, path.w_W.norm() / kWaypointTurn))));
   MotionResult result;
   for (int k = 1; k <= waypoints; ++k) {
-    const auto solution =
-        k == waypoints
-            ? multibody::SolvePlatformIk(world, state->world, robot, X_WTarget, ik)
-            : multibody::SolvePlatformIk(world, state->world, robot,
-                                         path.At(static_cast<double>(k) / waypoints), ik);
+    // path.At(1) is X_WTarget exactly: the last waypoint is the target.
+    const auto solution = multibody::SolvePlatformIk(
+        world, state->world, robot, path.At(static_cast<double>(k) / waypoints), ik);
     if (!solution.converged) {
       result.status = MotionStatus::kRefused;
       result.message = "the parent of " + name + " cannot follow the path beyond " +

@@ -56,7 +56,7 @@ std::vector<bool> Flags(int n, const std::vector<int>& bodies) {
 ReachResult CalcReach(const Scene& scene, const WorldState& state, int robot,
                       const RigidTransform& X_WBase, const ReachOptions& options) {
   const auto& world = scene.world();
-  multibody::ValidateWorld(multibody::World{world, state});
+  const multibody::WorldPoses poses = multibody::CalcWorldPoses(world, state);  // validates
   const std::vector<multibody::Carrier> carriers = multibody::CalcCarriers(world, robot);
   if (!X_WBase.matrix().allFinite()) throw InputError("hand pose is not finite");
   const int n = scene.collision().body_count();
@@ -70,7 +70,6 @@ ReachResult CalcReach(const Scene& scene, const WorldState& state, int robot,
   std::vector<bool> outside = Flags(n, scene.carried_bodies(root));
   outside.flip();
   {
-    const multibody::WorldPoses poses = multibody::CalcWorldPoses(world, state);
     std::vector<RigidTransform> X = scene.collision().CalcBodyPoses(poses);
     const RigidTransform shift = X_WBase * poses.robots[robot].X_WPalm.inverse();
     for (int b : scene.carried_bodies(robot)) X[b] = shift * X[b];
@@ -86,9 +85,7 @@ ReachResult CalcReach(const Scene& scene, const WorldState& state, int robot,
     // A root robot is placed directly: checked above against everything else.
     result.reachable = true;
     result.state.X_WRobot[robot] = X_WBase;
-    const multibody::WorldPoses poses = multibody::CalcWorldPoses(world, result.state);
-    for (size_t r = 0; r < world.robots.size(); ++r)
-      result.state.X_WRobot[r] = poses.robots[r].X_WPalm;
+    multibody::StorePalmPoses(multibody::CalcWorldPoses(world, result.state), &result.state);
     result.configurations_tried = 1;
     result.configurations_reaching = 1;
     return result;
@@ -98,10 +95,7 @@ ReachResult CalcReach(const Scene& scene, const WorldState& state, int robot,
   const int levels =
       std::min<int>(std::max(options.ik.levels, 1), static_cast<int>(carriers.size()));
   const auto& parent_model = *world.robots[carriers.front().robot].model;
-  // How far the parent's chain reaches from its own base to the mounted base.
-  double arm_reach = carriers.front().X_EndChild.translation().norm();
-  for (const auto& joint : parent_model.chains[carriers.front().chain].joints)
-    arm_reach += std::abs(joint.a) + std::abs(joint.d);
+  const double arm_reach = multibody::CalcCarrierReach(world, carriers.front());
   auto randomize = [&](const multibody::RobotModel& model, std::vector<double>* values) {
     for (size_t d = 0; d < model.dofs.size(); ++d)
       (*values)[d] = std::uniform_real_distribution<double>(model.dofs[d].min_value,
@@ -161,8 +155,8 @@ ReachResult CalcReach(const Scene& scene, const WorldState& state, int robot,
       continue;
     }
     ++result.configurations_reaching;
-    const multibody::WorldPoses poses = multibody::CalcWorldPoses(world, candidate);
-    const std::vector<RigidTransform> X = scene.collision().CalcBodyPoses(poses);
+    const multibody::WorldPoses candidate_poses = multibody::CalcWorldPoses(world, candidate);
+    const std::vector<RigidTransform> X = scene.collision().CalcBodyPoses(candidate_poses);
     const int top = carriers[std::max(moved_levels, 1) - 1].robot;
     const auto colliding =
         CollidingPairs(scene, Flags(n, scene.carried_bodies(top)), everything, X);
@@ -175,8 +169,7 @@ ReachResult CalcReach(const Scene& scene, const WorldState& state, int robot,
       result.reachable = true;
       result.reason.clear();
       result.collisions.clear();
-      for (size_t r = 0; r < world.robots.size(); ++r)
-        candidate.X_WRobot[r] = poses.robots[r].X_WPalm;
+      multibody::StorePalmPoses(candidate_poses, &candidate);
       result.state = std::move(candidate);
       return result;
     }

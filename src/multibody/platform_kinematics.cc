@@ -32,13 +32,6 @@ std::vector<int> DofsMovingChain(const RobotModel& model, const RobotState& stat
   return dofs;
 }
 
-// How far a chain reaches (Σ |a| + |d| of its joints; a prismatic joint's full stroke).
-double ChainReach(const ChainModel& chain) {
-  double reach = 0;
-  for (const JointModel& joint : chain.joints) reach += std::abs(joint.a) + std::abs(joint.d);
-  return reach;
-}
-
 // The base pose of the robot below a stack of carriers, over the DOFs of every carrier that
 // moves: the top carrier's palm stays where it is, each carrier's chain end carries the next.
 class PlatformIkProblem final : public internal::IkProblem {
@@ -49,7 +42,8 @@ class PlatformIkProblem final : public internal::IkProblem {
     int chain = 0;
     math::RigidTransform X_EndChild;
     std::vector<int> dofs;
-    int first = 0;  // index of its first DOF in x
+    int first = 0;     // index of its first DOF in x
+    double reach = 0;  // CalcCarrierReach
     RobotPoses poses;
   };
 
@@ -64,7 +58,7 @@ class PlatformIkProblem final : public internal::IkProblem {
       level.first = static_cast<int>(bounds_.size());
       for (int d : level.dofs)
         bounds_.emplace_back(level.model->dofs[d].min_value, level.model->dofs[d].max_value);
-      reach += ChainReach(level.model->chains[level.chain]) + level.X_EndChild.translation().norm();
+      reach += level.reach;
     }
     weight_ = std::max(reach, 1e-3);
   }
@@ -145,6 +139,7 @@ PlatformIkResult SolveTogether(const WorldModel& model, const WorldState& state,
     level.chain = carrier.chain;
     level.X_EndChild = carrier.X_EndChild;
     level.dofs = DofsMovingChain(*level.model, level.state, carrier.chain);
+    level.reach = CalcCarrierReach(model, carrier);
     for (int d : level.dofs) start.push_back(level.state.dof_values[d]);
     stack.push_back(std::move(level));
   }
@@ -185,6 +180,14 @@ PlatformIkResult SolveTogether(const WorldModel& model, const WorldState& state,
 
 }  // namespace
 
+double CalcCarrierReach(const WorldModel& model, const Carrier& carrier) {
+  double reach = carrier.X_EndChild.translation().norm();
+  for (const JointModel& joint :
+       model.robots.at(carrier.robot).model->chains.at(carrier.chain).joints)
+    reach += std::abs(joint.a) + std::abs(joint.d);
+  return reach;
+}
+
 std::vector<Carrier> CalcCarriers(const WorldModel& model, int robot) {
   CheckRobot(model, robot);
   std::vector<Carrier> carriers;
@@ -201,9 +204,9 @@ std::vector<Carrier> CalcCarriers(const WorldModel& model, int robot) {
 PlatformIkResult SolvePlatformIk(const WorldModel& model, const WorldState& state, int robot,
                                  const math::RigidTransform& X_WBase,
                                  const PlatformIkOptions& options) {
-  ValidateWorld(World{model, state});
   CheckRobot(model, robot);
   if (!X_WBase.matrix().allFinite()) throw InputError("base pose target is not finite");
+  const WorldPoses poses = CalcWorldPoses(model, state);  // validates the world and the state
   const std::vector<Carrier> carriers = CalcCarriers(model, robot);
   PlatformIkResult result;
   if (carriers.empty()) {
@@ -215,7 +218,6 @@ PlatformIkResult SolvePlatformIk(const WorldModel& model, const WorldState& stat
   // the platform least.
   const Carrier& parent = carriers.front();
   const RobotModel& parent_model = *model.robots[parent.robot].model;
-  const WorldPoses poses = CalcWorldPoses(model, state);
   IkTarget target;
   target.chain = parent.chain;
   target.X_WTarget = X_WBase;
@@ -263,7 +265,7 @@ BaseMoveResult SetRobotBasePose(const WorldModel& model, WorldState* state, int 
   }
   // Every mounted robot's palm pose is derived; the state keeps them in step.
   const WorldPoses poses = CalcWorldPoses(model, moved);
-  for (size_t r = 0; r < model.robots.size(); ++r) moved.X_WRobot[r] = poses.robots[r].X_WPalm;
+  StorePalmPoses(poses, &moved);
   const math::RigidTransform& X_WReached = poses.robots[robot].X_WPalm;
   result.attachment_error = (X_WReached.translation() - X_WBase.translation()).norm();
   result.attachment_orientation_error =

@@ -49,6 +49,10 @@ void ValidateWorld(const World& world) {
   }
 }
 
+void StorePalmPoses(const WorldPoses& poses, WorldState* state) {
+  for (size_t r = 0; r < poses.robots.size(); ++r) state->X_WRobot[r] = poses.robots[r].X_WPalm;
+}
+
 WorldPoses CalcWorldPoses(const WorldModel& model, const WorldState& state) {
   ValidateWorld(World{model, state});
   WorldPoses poses;

@@ -22,6 +22,11 @@ struct Carrier {
   math::RigidTransform X_EndChild = math::RigidTransform::Identity();
 };
 
+/// How far a carrier's chain can put the base it carries from the chain's own base: Σ |a| + |d|
+/// over its joints (a prismatic joint's offset counted, not its stroke) plus |X_EndChild|. A
+/// length scale, not a bound on the reachable set.
+double CalcCarrierReach(const WorldModel& model, const Carrier& carrier);
+
 /// The robots that carry robot r, its parent first and the root last; empty for a root robot.
 /// Throws InputError for a robot index out of range or a world that does not hold together.
 std::vector<Carrier> CalcCarriers(const WorldModel& model, int robot);

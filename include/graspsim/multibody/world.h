@@ -80,6 +80,10 @@ struct WorldPoses {
 /// Throws InputError on a connection cycle or a bad index.
 WorldPoses CalcWorldPoses(const WorldModel& model, const WorldState& state);
 
+/// Copies every robot's palm pose from `poses` (CalcWorldPoses of `state`) into
+/// state->X_WRobot, which is how a mounted robot's entry is kept in step with its parent.
+void StorePalmPoses(const WorldPoses& poses, WorldState* state);
+
 /// Throws InputError if the state's sizes do not match the model or indices are out of range.
 void ValidateWorld(const World& world);
 
